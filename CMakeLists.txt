@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(duet VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DUET_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DUET_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+include(cmake/DuetModule.cmake)
+
+# One static library per module; the data flows one way through them (docs/architecture.md).
+duet_module(core      DEPS Eigen3::Eigen)
+duet_module(robot     DEPS duet_core)
+duet_module(scene     DEPS duet_core)
+duet_module(collision DEPS duet_robot duet_scene fcl)
+duet_module(grasp     DEPS duet_collision)
+duet_module(planning  DEPS duet_grasp duet_ompl)
+duet_module(task      DEPS duet_core)
+duet_module(execution DEPS duet_collision)
+duet_module(validate  DEPS duet_robot duet_scene fcl)
+duet_module(io        DEPS duet_task duet_planning duet_execution duet_validate
+                           yaml-cpp nlohmann_json::nlohmann_json duet_urdfdom)
+
+add_library(duet INTERFACE)
+target_link_libraries(duet INTERFACE ${DUET_MODULES})
+add_library(duet::duet ALIAS duet)
+
+add_subdirectory(apps/duet)
+
+if(DUET_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(DUET_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

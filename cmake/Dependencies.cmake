@@ -1,0 +1,25 @@
+# Every dependency comes from a Debian package (scripts/install_deps.sh); nothing downloads.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+
+# OMPL 1.5 exports only variables; wrap them once.
+add_library(duet_ompl INTERFACE)
+target_include_directories(duet_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(duet_ompl INTERFACE ${OMPL_LIBRARIES})
+
+add_library(duet_urdfdom INTERFACE)
+target_include_directories(duet_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(duet_urdfdom INTERFACE ${urdfdom_LIBRARIES})
+
+if(DUET_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(DUET_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

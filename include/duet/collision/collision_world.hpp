@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "duet/robot/robot_model.hpp"
+#include "duet/scene/scene.hpp"
+
+namespace duet::collision {
+
+/// A removable object held in an arm's hand: it moves with the TCP.
+struct Attachment {
+  ObjectId object = -1;
+  Pose tcp_T_object = Pose::Identity();  ///< TCP frame <- object frame (the grasp, inverted)
+};
+
+/// Answer for one configuration or motion of one arm.
+struct CheckResult {
+  bool fixed_collision = false;  ///< hits the table, the cell, a fixed object or itself
+  ObjectSet hits;                ///< removable objects hit (never the attached one)
+};
+
+/// FCL-backed collision queries for one arm at a time (and arm against arm), over the initial
+/// scene. Owns FCL's footguns: transforms and bounding boxes are refreshed before each query,
+/// results cleared, and collision checks counted per instance. Not thread-safe: give each
+/// thread its own instance (the RobotModel and Scene are shared, read-only).
+class CollisionWorld {
+ public:
+  CollisionWorld(const robot::RobotModel& robot, const scene::Scene& scene);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const robot::RobotModel& robot() const { return robot_; }
+  const scene::Scene& scene() const { return scene_; }
+
+  /// Arm `arm` at `q`, optionally carrying `attached`: fixed collisions and every removable
+  /// object it hits (all of them, not only the first).
+  CheckResult checkState(ArmId arm, const JointVector& q, const Attachment* attached = nullptr);
+
+  /// The straight joint-space motion from `a` to `b`, sampled so that no joint moves more than
+  /// `resolution` radians between samples (both ends included): the union of the answers.
+  /// Stops early only when `stop_on_fixed` and a fixed collision is found.
+  CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                          double resolution, const Attachment* attached = nullptr,
+                          bool stop_on_fixed = true);
+
+  /// True when the two arms (hands, carried objects included) touch each other.
+  bool armsCollide(const JointVector& q1, const Attachment* attached1, const JointVector& q2,
+                   const Attachment* attached2);
+
+  /// Collision checks (one per configuration tested) made by this instance.
+  std::uint64_t collisionChecks() const { return checks_; }
+
+ private:
+  struct Impl;
+  const robot::RobotModel& robot_;
+  const scene::Scene& scene_;
+  std::unique_ptr<Impl> impl_;
+  std::uint64_t checks_ = 0;
+};
+
+}  // namespace duet::collision

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "duet/core/types.hpp"
+
+namespace duet::planning {
+
+/// What an arm does with an object (design.md): remove it to the drop zone, or grasp a target
+/// and hold it.
+enum class ActionKind { Remove, Grasp };
+
+/// The joint-space path of a whole action, as straight segments between waypoints:
+/// home -> ... -> pre-grasp -> grasp (hand closes) -> lift -> ... -> drop (hand opens) -> ... -> home
+/// for a removal; home -> ... -> grasp -> lift for a target.
+struct ActionPath {
+  ArmId arm = 0;
+  ObjectId object = -1;
+  ActionKind kind = ActionKind::Remove;
+  std::vector<JointVector> waypoints;
+  std::size_t grasp_index = 0;    ///< waypoint at which the hand closes on the object
+  std::size_t release_index = 0;  ///< waypoint at which it lets go (waypoints.size() if never)
+  Pose tcp_T_object = Pose::Identity();  ///< the carried object relative to the TCP
+
+  /// True when the object is in the hand while moving from waypoint i to i + 1.
+  bool carriedOn(std::size_t segment) const {
+    return segment >= grasp_index && segment < release_index;
+  }
+};
+
+}  // namespace duet::planning

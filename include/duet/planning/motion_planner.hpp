@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "duet/planning/action_path.hpp"
+
+namespace duet::planning {
+
+/// One question the task graph asks (paper III-A, IV-C): can `arm` do the action on `object`,
+/// with the objects in `gone` already removed, and which removable objects are in the way?
+struct MotionQuery {
+  ArmId arm = 0;
+  ObjectId object = -1;
+  ActionKind kind = ActionKind::Remove;
+  ObjectSet gone;
+};
+
+enum class MotionStatus {
+  Found,        ///< a path exists; blocking_set says what must go first (empty: Free)
+  Unreachable,  ///< no path even with every removable object gone (the paper's Null)
+};
+
+struct MotionStats {
+  double time_s = 0.0;               ///< wall time of this query
+  std::uint64_t paths_computed = 0;  ///< motion plans computed (e.g. one per grasp tried)
+  std::uint64_t collision_checks = 0;
+};
+
+/// The answer: a path for the whole action and the blocking set SO(arm, object), the smallest
+/// the planner found over the object's grasps.
+struct MotionResult {
+  MotionStatus status = MotionStatus::Unreachable;
+  ObjectSet blocking_set;             ///< the paper's SO_ij; never contains `object` or `gone`
+  std::shared_ptr<const ActionPath> path;  ///< null for the abstract oracle
+  MotionStats stats;
+  std::string reason;                 ///< why Unreachable (e.g. "no reachable grasp")
+};
+
+/// The narrow interface between the task graph and motion planning (design.md). Geometric
+/// planners (mcr, rrtconnect) and the abstract oracle implement it.
+class MotionPlanner {
+ public:
+  virtual ~MotionPlanner() = default;
+  virtual MotionResult query(const MotionQuery& query) = 0;
+  /// Number of removable objects and their names (for graphs and messages).
+  virtual int numObjects() const = 0;
+  virtual std::string objectName(ObjectId object) const = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace duet::planning

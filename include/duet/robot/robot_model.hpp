@@ -1,0 +1,93 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "duet/core/shape.hpp"
+#include "duet/core/types.hpp"
+
+namespace duet::robot {
+
+/// Limits of one revolute joint (rad, rad/s, rad/s^2).
+struct JointLimits {
+  double lower = -2 * M_PI;
+  double upper = 2 * M_PI;
+  double max_velocity = M_PI;
+  double max_acceleration = 2 * M_PI;
+};
+
+/// A collision primitive rigidly attached to a link of an arm (or to the world for the cell).
+struct CollisionBody {
+  std::string name;          ///< e.g. "R1_forearm_link/0"
+  Shape shape;
+  int link = -1;             ///< index into ArmModel::links; -1: fixed in the world
+  Pose origin = Pose::Identity();  ///< link frame <- shape frame (world <- shape when link = -1)
+};
+
+/// A link moved by an arm: the last joint before it and its offset from that joint's frame.
+struct ArmLink {
+  std::string name;
+  int joint = -1;                   ///< index into ArmModel::joints; -1: rigid with the arm base
+  Pose offset = Pose::Identity();   ///< joint frame (after rotation) <- link frame
+};
+
+/// A revolute joint of an arm's serial chain.
+struct ArmJoint {
+  std::string name;                 ///< the URDF joint name, e.g. "R1_shoulder_pan_joint"
+  Pose origin = Pose::Identity();   ///< previous joint frame (or arm base) <- this joint at q = 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in this joint's frame
+  JointLimits limits;
+};
+
+/// Standard DH parameters of a UR arm; when present, closed-form IK applies.
+struct UrParameters {
+  double d1 = 0.089159, a2 = -0.425, a3 = -0.39225, d4 = 0.10915, d5 = 0.09465, d6 = 0.0823;
+};
+
+/// One arm of the cell: its chain from base link to tip (flange), the links it moves (the
+/// hand included), their collision bodies, home and drop configurations.
+struct ArmModel {
+  std::string name;                    ///< "R1" or "R2"
+  std::string base_link, tip_link;     ///< URDF link names of the chain's ends
+  Pose base_pose = Pose::Identity();   ///< world <- base_link
+  std::vector<ArmJoint> joints;        ///< chain order, base to tip
+  std::vector<ArmLink> links;          ///< every link whose pose depends on this arm's joints
+  int tip = -1;                        ///< index into links of the flange (tip_link)
+  Pose tip_to_tcp = Pose::Identity();  ///< flange <- grasp frame (TCP; x = approach, z = wrap axis)
+  std::vector<CollisionBody> bodies;   ///< link indices refer to `links`
+  /// Pairs of indices into `bodies` checked for self-collision (adjacent links excluded).
+  std::vector<std::pair<int, int>> self_pairs;
+  /// Indices into RobotModel::cell_bodies this arm's bodies are never checked against
+  /// (its own base on the mount).
+  std::vector<std::pair<int, int>> cell_exclusions;  ///< (body index, cell body index)
+  JointVector home;                    ///< clear of the table
+  JointVector drop;                    ///< where it releases removed objects, outside the table
+  bool has_ur_kinematics = false;      ///< closed-form IK applies (chain is a UR arm)
+  UrParameters ur;
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  std::vector<std::string> jointNames() const;
+};
+
+/// The table's top surface (z = 0 in the world) as an axis-aligned rectangle.
+struct Table {
+  double x_min = 0.0, x_max = 1.0, y_min = -1.0, y_max = 1.0;
+  double thickness = 0.05;
+};
+
+/// A dual-arm cell: two arms plus the fixed bodies of the cell (table, mount, torso).
+/// Immutable once loaded; shared by every planner and query (per-query scratch lives elsewhere).
+struct RobotModel {
+  std::string name;                    ///< "dual_ur5"
+  std::string source;                  ///< file it was loaded from
+  std::array<ArmModel, kNumArms> arms;
+  std::vector<CollisionBody> cell_bodies;  ///< link = -1, origin in the world frame
+  Table table;
+
+  /// Index of the arm named `name`, or -1.
+  int armIndex(const std::string& name) const;
+};
+
+}  // namespace duet::robot

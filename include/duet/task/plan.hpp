@@ -1,0 +1,75 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "duet/planning/motion_planner.hpp"
+
+namespace duet::task {
+
+using planning::ActionKind;
+
+/// A robot's state at a node of the manipulation task graph (paper IV-A).
+enum class RobotState {
+  Empty,    ///< no path computed yet
+  Null,     ///< cannot reach the object, or using the arc would create a loop
+  Free,     ///< a path with an empty blocking set
+  Blocked,  ///< a path whose blocking set is not empty
+};
+
+/// One node of the manipulation task graph G (paper IV-A, Fig. 1(a)), as plain data.
+struct GraphNode {
+  ObjectId object = -1;                        ///< the node's id: the object it represents
+  std::vector<ObjectId> roots;                 ///< root id(s): the targets it serves
+  std::map<ObjectId, int> root_cost;           ///< per root: objects to remove up to the root
+  std::array<int, kNumArms> local_cost{};      ///< per robot: its siblings under the same arc
+  std::array<RobotState, kNumArms> state{};    ///< per robot
+  std::array<ObjectSet, kNumArms> blocking_set;  ///< per robot: SO_ij (children of the arc)
+  std::array<std::string, kNumArms> null_reason;  ///< why Null ("unreachable", "loop via O2")
+  std::vector<ObjectId> parents;               ///< nodes whose blocking set holds this one
+};
+
+/// One action of a plan: `arm` removes or grasps `object`. It may run once every object in
+/// `blocking_set` is gone.
+struct Action {
+  ArmId arm = 0;
+  ObjectId object = -1;
+  ActionKind kind = ActionKind::Remove;
+  ObjectSet blocking_set;
+  std::shared_ptr<const planning::ActionPath> path;  ///< null for abstract problems
+};
+
+/// A step of TS: at most one action per arm, run at the same time.
+struct Step {
+  std::array<std::optional<Action>, kNumArms> actions;
+};
+
+/// Per-arm statistics, the columns of the paper's Table I.
+struct ArmStats {
+  std::uint64_t queries = 0;
+  std::uint64_t paths_computed = 0;
+  double total_time_s = 0.0;
+  std::uint64_t collision_checks = 0;
+  double averageTime() const { return paths_computed ? total_time_s / paths_computed : 0.0; }
+};
+
+enum class PlanStatus { Solved, NoSolution };
+
+/// The result of the task-level planner (Algorithm 1 + taskDistribution).
+struct Plan {
+  PlanStatus status = PlanStatus::NoSolution;
+  std::string reason;                      ///< why there is no solution
+  std::vector<Step> steps;                 ///< TS; empty when NoSolution
+  std::vector<GraphNode> graph;            ///< the final manipulation task graph
+  std::array<ArmStats, kNumArms> stats{};
+  double planning_time_s = 0.0;
+
+  int removals() const;
+};
+
+}  // namespace duet::task

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs Duet's build and runtime dependencies from Debian's packages (idempotent, quiet when present).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libfcl-dev libccd-dev libompl-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
+  libgtest-dev libgmock-dev libbenchmark-dev graphviz
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
