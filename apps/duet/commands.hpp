@@ -1,0 +1,18 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace duet::cli {
+
+/// Each command registers its subcommand and returns the exit code through `run` once parsed.
+void addPlanCommand(CLI::App& app, int& exit_code);
+void addValidateCommand(CLI::App& app, int& exit_code);
+void addGenerateCommand(CLI::App& app, int& exit_code);
+void addBenchCommand(CLI::App& app, int& exit_code);
+
+/// Exit codes of every command (design.md).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNoSolution = 1;  ///< also: plan invalid (validate)
+inline constexpr int kExitBadInput = 2;
+
+}  // namespace duet::cli

@@ -1,0 +1,27 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "duet/io/scene_generator.hpp"
+#include "duet/io/scene_io.hpp"
+#include "output.hpp"
+
+namespace duet::cli {
+
+void addGenerateCommand(CLI::App& app, int& exit_code) {
+  auto settings = std::make_shared<io::GeneratorSettings>();
+  auto out = std::make_shared<std::string>("-");
+  CLI::App* cmd = app.add_subcommand(
+      "generate", "Write a random, reachable, non-overlapping clutter scene with two targets");
+  cmd->add_option("--objects", settings->num_objects, "removable objects, targets included")
+      ->check(CLI::Range(2, 120));
+  cmd->add_option("--seed", settings->seed, "random seed");
+  cmd->add_option("-o,--output", *out, "scene file to write (- for stdout)");
+  cmd->callback([settings, out, &exit_code] {
+    const scene::Scene scene = io::generateScene(*settings);
+    writeText(*out, io::writeScene(scene));
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace duet::cli

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <chrono>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/execution/timed_plan.hpp"
+#include "duet/robot/robot_model.hpp"
+#include "duet/task/plan.hpp"
+
+namespace duet::cli {
+
+/// What `duet plan` shows and writes about one planning run.
+struct PlanReport {
+  const task::Plan& plan;
+  const execution::TimedPlan* timed;  ///< null for abstract problems
+  std::vector<std::string> object_names;
+  double wall_time_s;
+};
+
+/// True when the YAML file has a top-level `paths` key (design.md: an abstract problem).
+bool isAbstractProblemFile(const std::string& path);
+
+double secondsSince(std::chrono::steady_clock::time_point start);
+
+/// The plan as a table (step, R1's action, R2's action, duration) and Table I's statistics.
+void printPlan(std::ostream& out, const PlanReport& report);
+
+/// --json / --dot / --svg outputs; "-" writes the JSON to stdout.
+void writeOutputs(const PlanReport& report, const robot::RobotModel* robot,
+                  const std::string& json_out, const std::string& dot_out,
+                  const std::string& svg_out);
+
+/// Exit code for a plan; prints the reason of a failure on stderr.
+int finish(const task::Plan& plan);
+
+/// Bad input (exit 2) when no arm has a reachable grasp of some target.
+void checkTargetsReachable(collision::CollisionWorld& world);
+
+/// Writes `text` to `path` ("-" = stdout); duet::Error if it cannot.
+void writeText(const std::string& path, const std::string& text);
+
+}  // namespace duet::cli

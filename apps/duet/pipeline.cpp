@@ -1,0 +1,49 @@
+#include "pipeline.hpp"
+
+#include "duet/execution/timing.hpp"
+#include "duet/io/robot_io.hpp"
+#include "duet/io/scene_io.hpp"
+#include "duet/planning/planner_factory.hpp"
+#include "duet/task/task_planner.hpp"
+#include "output.hpp"
+
+namespace duet::cli {
+
+std::vector<std::string> GeometricRun::objectNames() const {
+  std::vector<std::string> names;
+  for (const auto& object : scene.objects) names.push_back(object.id);
+  return names;
+}
+
+std::unique_ptr<GeometricRun> loadGeometric(scene::Scene scene) {
+  auto run = std::make_unique<GeometricRun>();
+  run->scene = std::move(scene);
+  run->robot = io::loadRobot(run->scene.robot, run->scene.source);
+  io::checkSceneGeometry(run->scene, run->robot);
+  run->world = std::make_unique<collision::CollisionWorld>(run->robot, run->scene);
+  checkTargetsReachable(*run->world);
+  return run;
+}
+
+std::unique_ptr<GeometricRun> loadGeometric(const std::string& scene_path) {
+  return loadGeometric(io::loadScene(scene_path));
+}
+
+void planGeometric(GeometricRun& run, const PipelineOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  planning::PlannerSettings planner_settings;
+  planner_settings.kind = planning::parsePlannerKind(options.planner);
+  planner_settings.seed = options.seed.value_or(run.scene.seed);
+  auto planner = planning::makeMotionPlanner(planner_settings, *run.world);
+
+  task::TaskSettings settings;
+  settings.optimal = options.optimal;
+  const task::TaskProblem problem{run.scene.targets, run.scene.assign};
+  run.plan = task::planTasks(*planner, problem, settings);
+  run.timed.reset();
+  if (run.plan.status == task::PlanStatus::Solved)
+    run.timed = execution::timePlan(*run.world, run.plan, execution::ExecutionSettings{});
+  run.wall_time_s = secondsSince(t0);
+}
+
+}  // namespace duet::cli

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/execution/timed_plan.hpp"
+#include "duet/robot/robot_model.hpp"
+#include "duet/scene/scene.hpp"
+#include "duet/task/plan.hpp"
+
+namespace duet::cli {
+
+struct PipelineOptions {
+  std::string planner = "mcr";
+  std::optional<std::uint64_t> seed;  ///< overrides the scene's
+  bool optimal = false;
+};
+
+/// One run of Duet's whole job on a geometric scene: load and check, plan motions and tasks,
+/// distribute, time and coordinate.
+struct GeometricRun {
+  scene::Scene scene;
+  robot::RobotModel robot;
+  std::unique_ptr<collision::CollisionWorld> world;
+  task::Plan plan;
+  std::optional<execution::TimedPlan> timed;
+  double wall_time_s = 0.0;
+  std::vector<std::string> objectNames() const;
+};
+
+/// Loads `scene` and its robot and checks them (duet::Error on bad input). The run is heap
+/// allocated because its world refers to its scene and robot.
+std::unique_ptr<GeometricRun> loadGeometric(const std::string& scene_path);
+/// The same for a scene already in memory (e.g. generated).
+std::unique_ptr<GeometricRun> loadGeometric(scene::Scene scene);
+/// Plans a loaded scene (fills plan, timed, wall_time_s).
+void planGeometric(GeometricRun& run, const PipelineOptions& options);
+
+}  // namespace duet::cli

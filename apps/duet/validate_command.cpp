@@ -1,0 +1,40 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "duet/io/robot_io.hpp"
+#include "duet/io/scene_io.hpp"
+#include "duet/validate/validator.hpp"
+
+namespace duet::cli {
+namespace {
+
+struct ValidateOptions {
+  std::string scene, plan;
+};
+
+int runValidate(const ValidateOptions& options) {
+  const scene::Scene scene = io::loadScene(options.scene);
+  const robot::RobotModel robot = io::loadRobot(scene.robot, scene.source);
+  const validate::ReplayPlan replay = validate::readPlanJson(options.plan);
+  const validate::ValidationResult result = validate::validatePlan(robot, scene, replay);
+  if (result.valid) {
+    std::cout << "valid: " << result.summary() << "\n";
+    return kExitOk;
+  }
+  std::cout << "invalid: " << result.first_violation << "\n";
+  return kExitNoSolution;
+}
+
+}  // namespace
+
+void addValidateCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ValidateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Re-simulate a plan on its scene (exit 0 valid, 1 invalid, 2 bad input)");
+  cmd->add_option("scene", options->scene, "the scene (YAML)")->required();
+  cmd->add_option("plan", options->plan, "the plan (JSON from duet plan --json)")->required();
+  cmd->callback([options, &exit_code] { exit_code = runValidate(*options); });
+}
+
+}  // namespace duet::cli
