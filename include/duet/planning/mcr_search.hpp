@@ -1,0 +1,194 @@
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+#include "duet/core/types.hpp"
+#include "duet/planning/planner_settings.hpp"
+
+namespace duet::planning {
+
+/// Answer of a minimum-constraint-removal search.
+struct McrSearchResult {
+  bool found = false;
+  bool truncated = false;  ///< the label budget ran out before a goal was reached
+  ObjectSet cover;         ///< objects (outside `ignore`) the path's edges hit
+  double length = 0.0;
+  std::vector<std::uint64_t> path;  ///< nodes, start first, goal last
+  std::size_t expansions = 0;
+  std::size_t labels = 0;
+  std::size_t edge_evaluations = 0;
+};
+
+/// Minimum-constraint-removal search (Hauser, "The minimum constraint removal problem with
+/// three robotics applications", IJRR 2014) over an implicit graph whose edges carry labels
+/// (sets of objects). Finds a start-to-goal path minimising first the size of the union of its
+/// labels (the cover) and then its length. Best-first on (|cover|, length + heuristic); in Exact
+/// mode each node keeps every non-dominated (cover, length) label, (C', g') dominating (C, g)
+/// when C' is a subset of C and g' <= g; in Greedy mode one label per node.
+///
+/// Edge labels may be unknown until evaluated: such edges are pushed with the parent's cover
+/// (a lower bound) and evaluated only when popped (lazy evaluation).
+///
+/// The Graph provides:
+///   template <class F> void forEachEdge(std::uint64_t u, F&& f);
+///       calls f(std::uint64_t v, double length, std::uint64_t token, const ObjectSet* label),
+///       label null when not evaluated yet; edges known to be invalid are not reported.
+///   bool evaluateEdge(std::uint64_t token, ObjectSet& label);  // false: edge invalid
+///   bool isGoal(std::uint64_t node) const;
+///   double heuristic(std::uint64_t node) const;  // consistent lower bound on remaining length
+///
+/// The searcher keeps its scratch memory between calls (reuse one per thread).
+class McrSearcher {
+ public:
+  template <class Graph>
+  McrSearchResult search(Graph& graph, std::uint64_t start, const ObjectSet& start_label,
+                         const ObjectSet& ignore, McrMode mode, std::size_t max_labels = 2'000'000);
+
+ private:
+  enum class LabelState : std::uint8_t { Pending, Alive, Dead };
+  struct Label {
+    std::uint64_t node;
+    ObjectSet cover;
+    double g;
+    std::int32_t parent;
+    LabelState state;
+    std::uint64_t token;
+  };
+  struct Entry {
+    std::uint32_t count;
+    double f;
+    std::int32_t label;
+    bool operator>(const Entry& o) const {
+      if (count != o.count) return count > o.count;
+      if (f != o.f) return f > o.f;
+      return label > o.label;  // deterministic: older first
+    }
+  };
+
+  bool dominated(std::uint64_t node, const ObjectSet& cover, double g, McrMode mode);
+  void insert(std::int32_t label, McrMode mode);
+
+  std::vector<Label> labels_;
+  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> at_node_;
+  std::vector<Entry> heap_;
+};
+
+inline bool McrSearcher::dominated(std::uint64_t node, const ObjectSet& cover, double g,
+                                   McrMode mode) {
+  auto it = at_node_.find(node);
+  if (it == at_node_.end()) return false;
+  for (std::int32_t id : it->second) {
+    const Label& l = labels_[static_cast<std::size_t>(id)];
+    if (l.state != LabelState::Alive) continue;
+    if (mode == McrMode::Exact) {
+      if (l.g <= g && isSubset(l.cover, cover)) return true;
+    } else {
+      const std::size_t a = l.cover.count(), b = cover.count();
+      if (a < b || (a == b && l.g <= g)) return true;
+    }
+  }
+  return false;
+}
+
+inline void McrSearcher::insert(std::int32_t label, McrMode mode) {
+  Label& nl = labels_[static_cast<std::size_t>(label)];
+  auto& list = at_node_[nl.node];
+  std::size_t keep = 0;
+  for (std::int32_t id : list) {
+    Label& l = labels_[static_cast<std::size_t>(id)];
+    bool kill = false;
+    if (l.state == LabelState::Alive) {
+      kill = mode == McrMode::Greedy || (nl.g <= l.g && isSubset(nl.cover, l.cover));
+      if (kill) l.state = LabelState::Dead;
+    }
+    if (!kill && l.state == LabelState::Alive) list[keep++] = id;
+  }
+  list.resize(keep);
+  list.push_back(label);
+  nl.state = LabelState::Alive;
+}
+
+template <class Graph>
+McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const ObjectSet& start_label,
+                                    const ObjectSet& ignore, McrMode mode, std::size_t max_labels) {
+  McrSearchResult result;
+  labels_.clear();
+  at_node_.clear();
+  heap_.clear();
+  const ObjectSet keep = ~ignore;
+  const auto push = [&](std::int32_t id) {
+    const Label& l = labels_[static_cast<std::size_t>(id)];
+    heap_.push_back(
+        {static_cast<std::uint32_t>(l.cover.count()), l.g + graph.heuristic(l.node), id});
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>{});
+  };
+  labels_.push_back({start, start_label & keep, 0.0, -1, LabelState::Pending, 0});
+  insert(0, mode);
+  push(0);
+
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>{});
+    const Entry top = heap_.back();
+    heap_.pop_back();
+    const std::int32_t id = top.label;
+    Label* l = &labels_[static_cast<std::size_t>(id)];
+    if (l->state == LabelState::Dead) continue;
+    if (l->state == LabelState::Pending) {
+      ObjectSet edge_label;
+      ++result.edge_evaluations;
+      if (!graph.evaluateEdge(l->token, edge_label)) {
+        l->state = LabelState::Dead;
+        continue;
+      }
+      l = &labels_[static_cast<std::size_t>(id)];
+      const ObjectSet cover = l->cover | (edge_label & keep);
+      const bool grew = cover != l->cover;
+      l->cover = cover;
+      if (dominated(l->node, l->cover, l->g, mode)) {
+        l->state = LabelState::Dead;
+        continue;
+      }
+      insert(id, mode);
+      if (grew) {
+        push(id);
+        continue;
+      }
+      l = &labels_[static_cast<std::size_t>(id)];
+    }
+    ++result.expansions;
+    if (graph.isGoal(l->node)) {
+      result.found = true;
+      result.cover = l->cover;
+      result.length = l->g;
+      for (std::int32_t p = id; p >= 0; p = labels_[static_cast<std::size_t>(p)].parent)
+        result.path.push_back(labels_[static_cast<std::size_t>(p)].node);
+      std::reverse(result.path.begin(), result.path.end());
+      break;
+    }
+    if (labels_.size() > max_labels) {
+      result.truncated = true;
+      break;
+    }
+    const std::uint64_t u = l->node;
+    const ObjectSet ucover = l->cover;
+    const double ug = l->g;
+    graph.forEachEdge(
+        u, [&](std::uint64_t v, double length, std::uint64_t token, const ObjectSet* label) {
+          const ObjectSet cover = label ? (ucover | (*label & keep)) : ucover;
+          const double g = ug + length;
+          if (dominated(v, cover, g, mode)) return;
+          const auto nid = static_cast<std::int32_t>(labels_.size());
+          labels_.push_back({v, cover, g, id, LabelState::Pending, token});
+          if (label) insert(nid, mode);
+          push(nid);
+        });
+  }
+  result.labels = labels_.size();
+  return result;
+}
+
+}  // namespace duet::planning

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/planning/motion_planner.hpp"
+#include "duet/planning/planner_settings.hpp"
+
+namespace duet::planning {
+
+/// "mcr" / "rrtconnect" -> PlannerKind. @throws duet::Error naming the value otherwise.
+PlannerKind parsePlannerKind(const std::string& name);
+std::string toString(PlannerKind kind);
+
+/// The geometric planner `settings.kind` over `world` (which must outlive it), with grasps from
+/// grasp::graspCandidates(world, ..., settings.grasp). The first call in a process seeds OMPL's
+/// global RNG with settings.seed (it cannot be reseeded later; the rrtconnect planner does not
+/// depend on it: it samples with its own generator seeded from settings.seed and the query).
+std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
+                                                 collision::CollisionWorld& world);
+
+}  // namespace duet::planning

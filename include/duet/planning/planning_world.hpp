@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/grasp/grasps.hpp"
+
+namespace duet::planning {
+
+/// What the geometric planners need from the world, per arm: joint limits, home and drop,
+/// grasp candidates and collision answers. The production implementation adapts a
+/// collision::CollisionWorld and grasp::graspCandidates (makePlanningWorld); tests may supply
+/// their own worlds (e.g. a point robot among discs) with independently known answers.
+class PlanningWorld {
+ public:
+  virtual ~PlanningWorld() = default;
+  virtual int numObjects() const = 0;
+  virtual std::string objectName(ObjectId object) const = 0;
+  virtual int dof(ArmId arm) const = 0;
+  virtual JointVector lowerLimits(ArmId arm) const = 0;
+  virtual JointVector upperLimits(ArmId arm) const = 0;
+  virtual JointVector home(ArmId arm) const = 0;
+  virtual JointVector drop(ArmId arm) const = 0;
+  /// Reachable grasps of `object` by `arm`, deterministic order.
+  virtual std::vector<grasp::GraspCandidate> graspCandidates(ArmId arm, ObjectId object) = 0;
+  virtual collision::CheckResult checkState(ArmId arm, const JointVector& q,
+                                            const collision::Attachment* attached) = 0;
+  /// As collision::CollisionWorld::checkMotion.
+  virtual collision::CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                                             double resolution,
+                                             const collision::Attachment* attached,
+                                             bool stop_on_fixed) = 0;
+  /// Configurations checked so far (monotone).
+  virtual std::uint64_t collisionChecks() const = 0;
+};
+
+/// Adapts `world` (and graspCandidates with `grasp_settings`); `world` must outlive the result.
+std::unique_ptr<PlanningWorld> makePlanningWorld(collision::CollisionWorld& world,
+                                                 const grasp::GraspSettings& grasp_settings = {});
+
+}  // namespace duet::planning
