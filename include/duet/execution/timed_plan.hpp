@@ -18,8 +18,8 @@ struct TrajectoryPoint {
 struct TimedTrajectory {
   std::vector<std::string> joint_names;
   std::vector<TrajectoryPoint> points;
-  double grasp_t = 0.0;                 ///< the hand closes on the object
-  std::optional<double> release_t;      ///< it lets go at the drop zone (none for a target)
+  double grasp_t = 0.0;             ///< the hand closes on the object
+  std::optional<double> release_t;  ///< it lets go at the drop zone (none for a target)
 };
 
 /// How the two actions of a step were fitted together in time.

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace duet::execution {
+
+/// Does arm 1 at its sample i collide with arm 2 at its sample j? (A cell of the diagram.)
+using CellCollision = std::function<bool(std::size_t i, std::size_t j)>;
+
+struct CoordinationSettings {
+  /// A cell is free only when every cell within this Chebyshev distance (clamped to the grid)
+  /// is collision-free: a margin for the motion between samples.
+  int margin_cells = 0;
+  /// Stop (not found) after this many cells tested by `collides`.
+  std::size_t max_checks = 2'000'000;
+};
+
+/// A schedule through the coordination diagram (Montano & Suarez, the paper's ref. [6]): the
+/// grid of (sample of arm 1, sample of arm 2) pairs. It starts at (0, 0) and ends at
+/// (n1 - 1, n2 - 1); each move advances arm 1, arm 2 or both by one sample and takes the
+/// longer of the advancing arms' own sample intervals.
+struct CoordinationResult {
+  bool found = false;
+  bool limit_reached = false;                    ///< gave up after max_checks
+  std::vector<std::array<std::size_t, 2>> path;  ///< cells visited, (0,0) first
+  std::vector<double> times;                     ///< time at each cell of the path
+  double duration = 0.0;                         ///< time at the last cell
+  std::uint64_t cells_checked = 0;               ///< calls of `collides`
+};
+
+/// The shortest-duration monotone path through the free cells (A* with the admissible,
+/// consistent heuristic max of the two remaining own durations; cells tested lazily and
+/// cached). `t1`, `t2`: each arm's sample times on its own clock (strictly increasing, from 0).
+/// Deterministic.
+CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<double>& t2,
+                              const CellCollision& collides,
+                              const CoordinationSettings& settings = {});
+
+/// True when every cell of `path` (with the margin of `settings`) is free; `first_blocked`
+/// receives the index into `path` of the first blocked cell.
+bool pathFree(const std::vector<std::array<std::size_t, 2>>& path, std::size_t n1, std::size_t n2,
+              const CellCollision& collides, const CoordinationSettings& settings,
+              std::size_t* first_blocked = nullptr, std::uint64_t* cells_checked = nullptr);
+
+/// The monotone path that runs both arms on their own clocks, started together: at each move
+/// the arm(s) whose next sample comes first advance.
+std::vector<std::array<std::size_t, 2>> concurrentPath(const std::vector<double>& t1,
+                                                       const std::vector<double>& t2);
+
+/// The path that runs arm `first` (0 or 1) to its end, then the other.
+std::vector<std::array<std::size_t, 2>> sequentialPath(std::size_t n1, std::size_t n2, int first);
+
+/// One arm's re-timed schedule from a diagram path: (time, sample index) pairs with strictly
+/// increasing times; a pause at a sample appears as two pairs with the same index.
+std::vector<std::pair<double, std::size_t>> armSchedule(
+    const std::vector<std::array<std::size_t, 2>>& path, const std::vector<double>& times, int arm);
+
+}  // namespace duet::execution

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <functional>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/execution/time_parameterization.hpp"
+#include "duet/execution/timed_plan.hpp"
+#include "duet/robot/robot_model.hpp"
+#include "duet/task/plan.hpp"
+
+namespace duet::execution {
+
+/// Arm against arm (hands and carried objects included): true when they touch. Takes arm 0's
+/// configuration and attachment, then arm 1's.
+using ArmsCollide =
+    std::function<bool(const JointVector& q1, const collision::Attachment* attached1,
+                       const JointVector& q2, const collision::Attachment* attached2)>;
+
+/// Times and coordinates every step of `plan` (issue 5; Montano & Suarez's temporal
+/// coordination, the paper's ref. [6]).
+///
+/// Each action's ActionPath is timed by timeActionPath. The two actions of a step start
+/// together at the step's start; when running them so collides (per `arms_collide`, with the
+/// carried object attached from grasp_t to release_t), the coordination diagram gives the
+/// shortest-duration re-timing in which an arm may pause at a sample (Coordination::Delayed).
+/// With no free monotone path they run one after the other (Sequential; the note says so, and
+/// says when even that collides). An arm idle in a step stays where its last action left it
+/// (home, or holding its target at the lift pose) and is an obstacle for the other; a
+/// collision with it cannot be avoided by timing and is reported in the note.
+/// Steps follow each other without overlap; makespan = the end of the last step.
+/// @throws duet::Error when an action has no path (an abstract plan) or the path is malformed.
+TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
+                   const ArmsCollide& arms_collide, const ExecutionSettings& settings = {});
+
+/// The same with CollisionWorld::armsCollide as the predicate.
+TimedPlan timePlan(collision::CollisionWorld& world, const task::Plan& plan,
+                   const ExecutionSettings& settings = {});
+
+/// "single", "concurrent", "delayed" or "sequential".
+const char* coordinationName(Coordination coordination);
+
+}  // namespace duet::execution
