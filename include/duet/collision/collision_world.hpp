@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "duet/robot/robot_model.hpp"
 #include "duet/scene/scene.hpp"
@@ -21,13 +22,29 @@ struct CheckResult {
   ObjectSet hits;                ///< removable objects hit (never the attached one)
 };
 
+/// How a CollisionWorld decides (extension of the contract; the defaults are what the
+/// two-argument constructor uses).
+struct CollisionSettings {
+  /// A carried object collides only where it penetrates deeper than this (m): it is checked
+  /// with its shape shrunk by this much on every side. So the object standing on the table at
+  /// the moment of grasp, and the lift from there, are not collisions.
+  double attached_tolerance = 0.002;
+  /// Cheap bounding-volume rejection (AABBs, bounding capsules) before FCL's narrow phase and
+  /// exact capsule/sphere tests without FCL. False: every pair goes to FCL (for benchmarks).
+  bool broad_phase = true;
+};
+
 /// FCL-backed collision queries for one arm at a time (and arm against arm), over the initial
 /// scene. Owns FCL's footguns: transforms and bounding boxes are refreshed before each query,
 /// results cleared, and collision checks counted per instance. Not thread-safe: give each
 /// thread its own instance (the RobotModel and Scene are shared, read-only).
 class CollisionWorld {
  public:
+  /// Builds the collision geometry once. @throws duet::Error on a non-positive shape size or
+  /// an object count above kMaxObjects.
   CollisionWorld(const robot::RobotModel& robot, const scene::Scene& scene);
+  CollisionWorld(const robot::RobotModel& robot, const scene::Scene& scene,
+                 const CollisionSettings& settings);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
@@ -42,9 +59,8 @@ class CollisionWorld {
   /// The straight joint-space motion from `a` to `b`, sampled so that no joint moves more than
   /// `resolution` radians between samples (both ends included): the union of the answers.
   /// Stops early only when `stop_on_fixed` and a fixed collision is found.
-  CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                          double resolution, const Attachment* attached = nullptr,
-                          bool stop_on_fixed = true);
+  CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b, double resolution,
+                          const Attachment* attached = nullptr, bool stop_on_fixed = true);
 
   /// True when the two arms (hands, carried objects included) touch each other.
   bool armsCollide(const JointVector& q1, const Attachment* attached1, const JointVector& q2,
@@ -52,6 +68,14 @@ class CollisionWorld {
 
   /// Collision checks (one per configuration tested) made by this instance.
   std::uint64_t collisionChecks() const { return checks_; }
+
+  /// Diagnostics (not counted as a check): what the first fixed collision of arm `arm` at `q`
+  /// is, e.g. "table", "cell body 'mount'", "fixed object 'post'", "self 'a' 'b'",
+  /// "carried object vs 'table'"; empty when there is none.
+  std::string describeFixedCollision(ArmId arm, const JointVector& q,
+                                     const Attachment* attached = nullptr);
+
+  const CollisionSettings& settings() const;
 
  private:
   struct Impl;

@@ -1,0 +1,129 @@
+#pragma once
+
+// Private helpers of CollisionWorld: axis-aligned boxes, bounding capsules and the exact
+// segment-segment distance they need. Not installed, not part of the API.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+
+#include "duet/core/shape.hpp"
+#include "duet/core/types.hpp"
+
+namespace duet::collision::detail {
+
+/// An axis-aligned box in the world frame.
+struct Aabb {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
+
+  bool overlaps(const Aabb& o) const noexcept {
+    return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y() &&
+           lo.z() <= o.hi.z() && o.lo.z() <= hi.z();
+  }
+  void extend(const Aabb& o) noexcept {
+    lo = lo.cwiseMin(o.lo);
+    hi = hi.cwiseMax(o.hi);
+  }
+};
+
+/// The tight world AABB of `shape` placed at `pose` (the shape centred on its frame).
+inline Aabb shapeAabb(const Shape& shape, const Pose& pose) noexcept {
+  const Eigen::Matrix3d& r = pose.linear();
+  const Eigen::Vector3d c = pose.translation();
+  Eigen::Vector3d half;
+  switch (shape.type) {
+    case ShapeType::Box:
+      half = r.cwiseAbs() * (0.5 * shape.dims);
+      break;
+    case ShapeType::Cylinder: {
+      const Eigen::Vector3d axis = r.col(2);
+      const double rad = shape.dims.x(), hl = 0.5 * shape.dims.y();
+      for (int i = 0; i < 3; ++i)
+        half[i] = std::abs(axis[i]) * hl + rad * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
+      break;
+    }
+    case ShapeType::Capsule:
+      half =
+          r.col(2).cwiseAbs() * (0.5 * shape.dims.y()) + Eigen::Vector3d::Constant(shape.dims.x());
+      break;
+    case ShapeType::Sphere:
+    default:
+      half = Eigen::Vector3d::Constant(shape.dims.x());
+      break;
+  }
+  return {c - half, c + half};
+}
+
+/// A capsule (segment a-b in the shape frame, radius) that contains the shape; `exact` when
+/// it is the shape itself (capsules, spheres).
+struct BoundingCapsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  bool exact = false;
+};
+
+inline BoundingCapsule boundingCapsule(const Shape& shape) noexcept {
+  BoundingCapsule out;
+  switch (shape.type) {
+    case ShapeType::Box: {
+      int k = 0;
+      shape.dims.maxCoeff(&k);
+      const Eigen::Vector3d half = 0.5 * shape.dims;
+      out.a[k] = -half[k];
+      out.b[k] = half[k];
+      double r2 = 0.0;
+      for (int i = 0; i < 3; ++i)
+        if (i != k) r2 += half[i] * half[i];
+      out.radius = std::sqrt(r2);
+      break;
+    }
+    case ShapeType::Cylinder:
+    case ShapeType::Capsule:
+      out.a.z() = -0.5 * shape.dims.y();
+      out.b.z() = 0.5 * shape.dims.y();
+      out.radius = shape.dims.x();
+      out.exact = shape.type == ShapeType::Capsule;
+      break;
+    case ShapeType::Sphere:
+    default:
+      out.radius = shape.dims.x();
+      out.exact = true;
+      break;
+  }
+  return out;
+}
+
+/// Squared distance between segments p1-q1 and p2-q2 (closest points by clamped parameters,
+/// as in Ericson, Real-Time Collision Detection, 5.1.9).
+inline double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
+                                     const Eigen::Vector3d& p2,
+                                     const Eigen::Vector3d& q2) noexcept {
+  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kEps = 1e-18;
+  double s = 0.0, t = 0.0;
+  if (a <= kEps && e <= kEps) return r.squaredNorm();
+  if (a <= kEps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kEps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > kEps * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p1 + s * d1 - (p2 + t * d2)).squaredNorm();
+}
+
+}  // namespace duet::collision::detail
