@@ -17,7 +17,8 @@ struct McrSearchResult {
   bool truncated = false;  ///< the label budget ran out before a goal was reached
   ObjectSet cover;         ///< objects (outside `ignore`) the path's edges hit
   double length = 0.0;
-  std::vector<std::uint64_t> path;  ///< nodes, start first, goal last
+  std::vector<std::uint64_t> path;    ///< nodes, start first, goal last
+  std::vector<std::uint64_t> tokens;  ///< tokens of the edges between them (path.size() - 1)
   std::size_t expansions = 0;
   std::size_t labels = 0;
   std::size_t edge_evaluations = 0;
@@ -164,9 +165,12 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
       result.found = true;
       result.cover = l->cover;
       result.length = l->g;
-      for (std::int32_t p = id; p >= 0; p = labels_[static_cast<std::size_t>(p)].parent)
+      for (std::int32_t p = id; p >= 0; p = labels_[static_cast<std::size_t>(p)].parent) {
         result.path.push_back(labels_[static_cast<std::size_t>(p)].node);
+        if (p != 0) result.tokens.push_back(labels_[static_cast<std::size_t>(p)].token);
+      }
       std::reverse(result.path.begin(), result.path.end());
+      std::reverse(result.tokens.begin(), result.tokens.end());
       break;
     }
     if (labels_.size() > max_labels) {

@@ -6,6 +6,7 @@
 #include "duet/collision/collision_world.hpp"
 #include "duet/planning/motion_planner.hpp"
 #include "duet/planning/planner_settings.hpp"
+#include "duet/planning/planning_world.hpp"
 
 namespace duet::planning {
 
@@ -19,5 +20,9 @@ std::string toString(PlannerKind kind);
 /// depend on it: it samples with its own generator seeded from settings.seed and the query).
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
                                                  collision::CollisionWorld& world);
+
+/// The same over any PlanningWorld (owned by the planner), e.g. a test world.
+std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
+                                                 std::unique_ptr<PlanningWorld> world);
 
 }  // namespace duet::planning

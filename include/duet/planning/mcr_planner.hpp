@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "duet/planning/motion_planner.hpp"
+#include "duet/planning/planner_settings.hpp"
+#include "duet/planning/planning_world.hpp"
+
+namespace duet::planning {
+
+/// Roadmap statistics of one arm (for benchmarks and reports).
+struct RoadmapStats {
+  std::size_t vertices = 0;
+  std::size_t edges = 0;
+  std::size_t edges_evaluated = 0;  ///< checked against the world so far (labels cached)
+  double build_time_s = 0.0;
+  std::uint64_t build_collision_checks = 0;
+  int densify_rounds = 0;
+};
+
+/// Duet's obstacle-aware planner (the default, `--planner mcr`). One roadmap per arm, built on
+/// first use against fixed geometry only; vertex and edge labels (the removable objects they
+/// hit) are computed lazily and cached, so objects that are gone are masked, never re-checked.
+/// A query searches one layered graph for the whole action (design.md): roadmap from home to a
+/// pre-grasp, the straight approach and lift of that grasp, the roadmap carrying the object
+/// (labels cached per grasp) to the drop configuration, the roadmap back home; the
+/// minimum-constraint-removal search (McrSearcher) returns the fewest blocking objects over all
+/// grasps, ties broken by joint-space path length. Deterministic for a seed and a sequence of
+/// queries (a failed query densifies the roadmap).
+class McrPlanner final : public MotionPlanner {
+ public:
+  /// `world` must outlive the planner.
+  McrPlanner(const PlannerSettings& settings, PlanningWorld& world);
+  /// Owns `world`.
+  McrPlanner(const PlannerSettings& settings, std::unique_ptr<PlanningWorld> world);
+  ~McrPlanner() override;
+
+  MotionResult query(const MotionQuery& query) override;
+  int numObjects() const override;
+  std::string objectName(ObjectId object) const override;
+  std::string name() const override { return "mcr"; }
+
+  /// Builds the roadmap of `arm` now (otherwise the first query of that arm does).
+  void prepare(ArmId arm);
+  RoadmapStats roadmapStats(ArmId arm) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<PlanningWorld> owned_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace duet::planning

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "duet/planning/action_path.hpp"
+#include "duet/planning/planning_world.hpp"
+
+namespace duet::planning::detail {
+
+/// Euclidean joint-space distance (the path length metric of both planners).
+inline double distance(const JointVector& a, const JointVector& b) { return (a - b).norm(); }
+
+/// A grasp candidate ready for planning: its configurations shifted by multiples of 2 pi
+/// towards home (same poses) where the limits allow, and the attachment it implies.
+struct Candidate {
+  grasp::GraspCandidate grasp;
+  collision::Attachment attachment;
+};
+
+/// The candidates of `object` for `arm`, normalised (see Candidate).
+std::vector<Candidate> prepareCandidates(PlanningWorld& world, ArmId arm, ObjectId object);
+
+/// The objects that may appear in a blocking set: all but `object` and `gone`.
+ObjectSet keepMask(ObjectId object, const ObjectSet& gone);
+
+/// Deterministic greedy shortcutting of the polyline `points` (carrying `attached` or not):
+/// from each waypoint, the farthest later waypoint reachable by a straight motion with no fixed
+/// collision and hits (within `keep`) inside `allowed` replaces the waypoints between.
+/// `labels[i]` is the label (within keep) of segment i; it is updated alongside.
+void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
+              std::vector<ObjectSet>& labels, const collision::Attachment* attached,
+              const ObjectSet& allowed, const ObjectSet& keep, double resolution);
+
+/// Length of a polyline.
+double pathLength(const std::vector<JointVector>& points);
+
+}  // namespace duet::planning::detail

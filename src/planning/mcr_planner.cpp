@@ -1,0 +1,659 @@
+#include "duet/planning/mcr_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "action_tools.hpp"
+#include "duet/core/error.hpp"
+#include "duet/planning/mcr_search.hpp"
+
+namespace duet::planning {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+enum : std::uint8_t { kUnknown = 0, kValid = 1, kInvalid = 2 };
+
+// Nodes of the layered graph: type in the top 4 bits, candidate in bits 32..59, vertex below.
+enum NodeType : std::uint64_t { kA = 0, kPre = 1, kGr = 2, kLift = 3, kB = 4, kC = 5, kGoal = 6 };
+// Edge tokens: same layout.
+enum EdgeType : std::uint64_t {
+  kRm = 0,        // roadmap edge, nothing carried (layers A and C)
+  kPreConn = 1,   // roadmap vertex -> pre-grasp of a candidate
+  kApproach = 2,  // pre-grasp -> grasp
+  kLiftEdge = 3,  // grasp -> lift, carrying
+  kLiftConn = 4,  // lift -> roadmap vertex, carrying
+  kCarry = 5,     // roadmap edge, carrying the candidate's attachment
+  kKnown = 6,     // label given, never evaluated
+};
+
+constexpr std::uint64_t pack(std::uint64_t type, std::uint64_t c, std::uint64_t v) {
+  return (type << 60) | (c << 32) | v;
+}
+constexpr std::uint64_t typeOf(std::uint64_t n) { return n >> 60; }
+constexpr int candOf(std::uint64_t n) { return static_cast<int>((n >> 32) & 0x0FFFFFFFu); }
+constexpr int vertOf(std::uint64_t n) { return static_cast<int>(n & 0xFFFFFFFFu); }
+
+/// Uniform double in [0, 1) from 53 random bits (same on every platform).
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+struct Edge {
+  int u, v;
+  double len;
+  ObjectSet label;
+  std::uint8_t state;
+};
+
+struct Roadmap {
+  bool built = false;
+  int version = 0;
+  JointVector lo, hi;
+  std::vector<JointVector> q;
+  std::vector<ObjectSet> vlabel;
+  std::vector<Edge> edges;
+  std::vector<std::vector<int>> adj;
+  std::unordered_set<std::uint64_t> edge_keys;
+  std::mt19937_64 rng;
+  RoadmapStats stats;
+  // Best drop -> home path (computed once, nothing gone); used directly when it is free.
+  bool dh_known = false, dh_free = false;
+  std::vector<int> dh_vertices;
+  std::vector<int> dh_edges;
+  double dh_len = 0.0;
+};
+
+struct Conn {
+  int v;
+  double len;
+  ObjectSet label;
+  std::uint8_t state;
+};
+
+struct CandCache {
+  detail::Candidate cand;
+  std::uint8_t approach_state = kUnknown, lift_state = kUnknown;
+  ObjectSet approach_label, lift_label;
+  std::vector<Conn> pre_conns, lift_conns;
+  std::unordered_map<int, std::pair<std::uint8_t, ObjectSet>> carry;  // roadmap edge -> label
+  double approach_len = 0.0, lift_len = 0.0, lift_drop = 0.0;
+};
+
+struct ObjectCache {
+  bool loaded = false;
+  int version = -1;
+  std::vector<CandCache> cands;
+  std::vector<std::vector<std::pair<int, int>>> pre_at_vertex;  // vertex -> (cand, conn)
+};
+
+}  // namespace
+
+struct McrPlanner::Impl {
+  PlannerSettings settings;
+  PlanningWorld& world;
+  std::array<Roadmap, kNumArms> roadmaps;
+  std::array<std::vector<ObjectCache>, kNumArms> objects;
+  McrSearcher searcher;
+  std::vector<std::pair<double, int>> knn_scratch;
+
+  Impl(const PlannerSettings& s, PlanningWorld& w) : settings(s), world(w) {
+    for (auto& o : objects) o.resize(static_cast<std::size_t>(w.numObjects()));
+  }
+
+  // ---- roadmap ----
+
+  int addVertex(Roadmap& rm, const JointVector& q, const ObjectSet& label) {
+    rm.q.push_back(q);
+    rm.vlabel.push_back(label);
+    rm.adj.emplace_back();
+    return static_cast<int>(rm.q.size()) - 1;
+  }
+
+  /// Draws samples until `count` more vertices valid w.r.t. fixed geometry exist.
+  void sampleVertices(ArmId arm, Roadmap& rm, int count) {
+    const int dof = static_cast<int>(rm.lo.size());
+    JointVector q(dof);
+    const long max_attempts = 50L * count + 100;
+    int added = 0;
+    for (long attempt = 0; attempt < max_attempts && added < count; ++attempt) {
+      for (int j = 0; j < dof; ++j) q[j] = rm.lo[j] + (rm.hi[j] - rm.lo[j]) * uniform01(rm.rng);
+      const auto r = world.checkState(arm, q, nullptr);
+      if (r.fixed_collision) continue;
+      addVertex(rm, q, r.hits);
+      ++added;
+    }
+  }
+
+  /// The k nearest vertices of q among the first `limit` (ties by index), excluding `self`.
+  const std::vector<std::pair<double, int>>& nearest(const Roadmap& rm, const JointVector& q,
+                                                     int limit, int self) {
+    knn_scratch.clear();
+    for (int i = 0; i < limit; ++i) {
+      if (i == self) continue;
+      knn_scratch.emplace_back((rm.q[static_cast<std::size_t>(i)] - q).squaredNorm(), i);
+    }
+    const auto k =
+        std::min<std::size_t>(static_cast<std::size_t>(settings.k_neighbors), knn_scratch.size());
+    std::partial_sort(knn_scratch.begin(), knn_scratch.begin() + static_cast<std::ptrdiff_t>(k),
+                      knn_scratch.end());
+    knn_scratch.resize(k);
+    return knn_scratch;
+  }
+
+  void addEdge(Roadmap& rm, int u, int v) {
+    if (u > v) std::swap(u, v);
+    const std::uint64_t key = (static_cast<std::uint64_t>(u) << 32) | static_cast<std::uint64_t>(v);
+    if (!rm.edge_keys.insert(key).second) return;
+    const int id = static_cast<int>(rm.edges.size());
+    rm.edges.push_back(
+        {u,
+         v,
+         detail::distance(rm.q[static_cast<std::size_t>(u)], rm.q[static_cast<std::size_t>(v)]),
+         {},
+         kUnknown});
+    rm.adj[static_cast<std::size_t>(u)].push_back(id);
+    rm.adj[static_cast<std::size_t>(v)].push_back(id);
+  }
+
+  void connectVertices(Roadmap& rm, int first) {
+    const int n = static_cast<int>(rm.q.size());
+    for (int i = first; i < n; ++i) {
+      const auto nn = nearest(rm, rm.q[static_cast<std::size_t>(i)], n, i);
+      for (const auto& [d, j] : std::vector<std::pair<double, int>>(nn)) addEdge(rm, i, j);
+    }
+  }
+
+  void evaluateRoadmapEdge(ArmId arm, Roadmap& rm, Edge& e) {
+    const auto r =
+        world.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
+                          rm.q[static_cast<std::size_t>(e.v)], settings.resolution, nullptr, true);
+    e.state = r.fixed_collision ? kInvalid : kValid;
+    e.label = r.hits;
+    ++rm.stats.edges_evaluated;
+  }
+
+  Roadmap& roadmap(ArmId arm) {
+    DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "mcr: arm index " + std::to_string(arm));
+    Roadmap& rm = roadmaps[static_cast<std::size_t>(arm)];
+    if (rm.built) return rm;
+    const auto t0 = Clock::now();
+    const std::uint64_t c0 = world.collisionChecks();
+    rm.rng.seed(settings.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(arm) + 1);
+    const JointVector home = world.home(arm), drop = world.drop(arm);
+    rm.lo = world.lowerLimits(arm);
+    rm.hi = world.upperLimits(arm);
+    for (Eigen::Index j = 0; j < rm.lo.size(); ++j) {
+      rm.lo[j] = std::max(rm.lo[j], home[j] - settings.sample_half_range);
+      rm.hi[j] = std::min(rm.hi[j], home[j] + settings.sample_half_range);
+    }
+    addVertex(rm, home, world.checkState(arm, home, nullptr).hits);
+    addVertex(rm, drop, world.checkState(arm, drop, nullptr).hits);
+    sampleVertices(arm, rm, settings.roadmap_size);
+    connectVertices(rm, 0);
+    if (settings.eager_edges)
+      for (auto& e : rm.edges) evaluateRoadmapEdge(arm, rm, e);
+    rm.built = true;
+    rm.stats.build_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    rm.stats.build_collision_checks = world.collisionChecks() - c0;
+    return rm;
+  }
+
+  void densify(ArmId arm, Roadmap& rm) {
+    const int first = static_cast<int>(rm.q.size());
+    sampleVertices(arm, rm, settings.densify_samples);
+    // New vertices connect to their k nearest; old vertices gain edges to close new ones.
+    const int n = static_cast<int>(rm.q.size());
+    for (int i = first; i < n; ++i) {
+      const auto nn = nearest(rm, rm.q[static_cast<std::size_t>(i)], n, i);
+      for (const auto& [d, j] : std::vector<std::pair<double, int>>(nn)) addEdge(rm, i, j);
+    }
+    if (settings.eager_edges)
+      for (auto& e : rm.edges)
+        if (e.state == kUnknown) evaluateRoadmapEdge(arm, rm, e);
+    ++rm.version;
+    ++rm.stats.densify_rounds;
+    rm.dh_known = false;
+  }
+
+  // ---- per-object caches ----
+
+  ObjectCache& objectCache(ArmId arm, ObjectId object, Roadmap& rm) {
+    auto& list = objects[static_cast<std::size_t>(arm)];
+    DUET_THROW_UNLESS(object >= 0 && object < static_cast<int>(list.size()),
+                      "mcr: object index " + std::to_string(object) + " out of range");
+    ObjectCache& oc = list[static_cast<std::size_t>(object)];
+    const JointVector drop = rm.q[1];
+    if (!oc.loaded) {
+      for (auto& c : detail::prepareCandidates(world, arm, object)) {
+        CandCache cc;
+        cc.cand = std::move(c);
+        const auto& g = cc.cand.grasp;
+        cc.approach_len = detail::distance(g.pregrasp, g.grasp);
+        cc.lift_len = detail::distance(g.grasp, g.lift);
+        cc.lift_drop = detail::distance(g.lift, drop);
+        oc.cands.push_back(std::move(cc));
+      }
+      oc.loaded = true;
+    }
+    if (oc.version != rm.version) {
+      oc.pre_at_vertex.assign(rm.q.size(), {});
+      const int n = static_cast<int>(rm.q.size());
+      for (std::size_t c = 0; c < oc.cands.size(); ++c) {
+        CandCache& cc = oc.cands[c];
+        const auto connect = [&](const JointVector& q, int always, std::vector<Conn>& conns) {
+          std::vector<Conn> old = std::move(conns);
+          conns.clear();
+          auto nn = nearest(rm, q, n, -1);
+          if (std::none_of(nn.begin(), nn.end(), [&](const auto& p) { return p.second == always; }))
+            nn.emplace_back(0.0, always);
+          for (const auto& [d, v] : nn) {
+            Conn conn{v, detail::distance(q, rm.q[static_cast<std::size_t>(v)]), {}, kUnknown};
+            for (const Conn& o : old)
+              if (o.v == v) conn = o;  // keep what is known
+            conns.push_back(conn);
+          }
+        };
+        connect(cc.cand.grasp.pregrasp, 0, cc.pre_conns);
+        for (std::size_t i = 0; i < cc.pre_conns.size(); ++i)
+          oc.pre_at_vertex[static_cast<std::size_t>(cc.pre_conns[i].v)].emplace_back(
+              static_cast<int>(c), static_cast<int>(i));
+        connect(cc.cand.grasp.lift, 1, cc.lift_conns);
+      }
+      oc.version = rm.version;
+    }
+    return oc;
+  }
+
+  // ---- the layered graph of one query ----
+
+  struct Graph {
+    Impl& impl;
+    ArmId arm;
+    Roadmap& rm;
+    ObjectCache* oc;  // null: plain roadmap search (drop -> home)
+    ActionKind kind;
+    int plain_goal = 0;
+    std::vector<double> h_a;  // heuristic cache for layer A
+    double dh_len = 0.0;      // lower bound of drop -> home
+    const JointVector* home;
+
+    template <class F>
+    void forEachEdge(std::uint64_t u, F&& f) {
+      const std::uint64_t type = typeOf(u);
+      const int c = candOf(u), v = vertOf(u);
+      if (type == kA || type == kC) {
+        roadmapEdges(v, [&](int e, int other, const ObjectSet* label) {
+          f(pack(type, 0, static_cast<std::uint64_t>(other)),
+            rm.edges[static_cast<std::size_t>(e)].len, pack(kRm, 0, static_cast<std::uint64_t>(e)),
+            label);
+        });
+        if (type == kA && oc) {
+          for (const auto& [cand, i] : oc->pre_at_vertex[static_cast<std::size_t>(v)]) {
+            const Conn& conn =
+                oc->cands[static_cast<std::size_t>(cand)].pre_conns[static_cast<std::size_t>(i)];
+            if (conn.state == kInvalid) continue;
+            f(pack(kPre, static_cast<std::uint64_t>(cand), 0), conn.len,
+              pack(kPreConn, static_cast<std::uint64_t>(cand), static_cast<std::uint64_t>(i)),
+              conn.state == kValid ? &conn.label : nullptr);
+          }
+        }
+        return;
+      }
+      CandCache& cc = oc->cands[static_cast<std::size_t>(c)];
+      const auto uc = static_cast<std::uint64_t>(c);
+      switch (type) {
+        case kPre:
+          if (cc.approach_state != kInvalid)
+            f(pack(kGr, uc, 0), cc.approach_len, pack(kApproach, uc, 0),
+              cc.approach_state == kValid ? &cc.approach_label : nullptr);
+          return;
+        case kGr:
+          if (cc.lift_state != kInvalid)
+            f(pack(kLift, uc, 0), cc.lift_len, pack(kLiftEdge, uc, 0),
+              cc.lift_state == kValid ? &cc.lift_label : nullptr);
+          return;
+        case kLift:
+          if (kind != ActionKind::Remove) return;
+          for (std::size_t i = 0; i < cc.lift_conns.size(); ++i) {
+            const Conn& conn = cc.lift_conns[i];
+            if (conn.state == kInvalid) continue;
+            f(pack(kB, uc, static_cast<std::uint64_t>(conn.v)), conn.len, pack(kLiftConn, uc, i),
+              conn.state == kValid ? &conn.label : nullptr);
+          }
+          return;
+        case kB: {
+          for (int e : rm.adj[static_cast<std::size_t>(v)]) {
+            const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
+            if (ed.state == kInvalid) continue;
+            const int other = ed.u == v ? ed.v : ed.u;
+            const auto it = cc.carry.find(e);
+            if (it != cc.carry.end() && it->second.first == kInvalid) continue;
+            f(pack(kB, uc, static_cast<std::uint64_t>(other)), ed.len,
+              pack(kCarry, uc, static_cast<std::uint64_t>(e)),
+              it != cc.carry.end() ? &it->second.second : nullptr);
+          }
+          if (v == 1) {
+            static const ObjectSet kEmpty;
+            if (rm.dh_free)
+              f(pack(kGoal, 0, 0), rm.dh_len, pack(kKnown, 0, 0), &kEmpty);
+            else
+              f(pack(kC, 0, 1), 0.0, pack(kKnown, 0, 0), &kEmpty);
+          }
+          return;
+        }
+        default:
+          return;
+      }
+    }
+
+    template <class F>
+    void roadmapEdges(int v, F&& f) {
+      for (int e : rm.adj[static_cast<std::size_t>(v)]) {
+        const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
+        if (ed.state == kInvalid) continue;
+        f(e, ed.u == v ? ed.v : ed.u, ed.state == kValid ? &ed.label : nullptr);
+      }
+    }
+
+    bool evaluateEdge(std::uint64_t token, ObjectSet& label) {
+      const std::uint64_t type = typeOf(token);
+      const int c = candOf(token), i = vertOf(token);
+      const double res = impl.settings.resolution;
+      PlanningWorld& w = impl.world;
+      const auto apply = [&](const collision::CheckResult& r, std::uint8_t& state, ObjectSet& l) {
+        state = r.fixed_collision ? kInvalid : kValid;
+        l = r.hits;
+        label = l;
+        return state == kValid;
+      };
+      if (type == kRm) {
+        Edge& e = rm.edges[static_cast<std::size_t>(i)];
+        if (e.state == kUnknown) impl.evaluateRoadmapEdge(arm, rm, e);
+        label = e.label;
+        return e.state == kValid;
+      }
+      CandCache& cc = oc->cands[static_cast<std::size_t>(c)];
+      const auto& g = cc.cand.grasp;
+      const collision::Attachment* att = &cc.cand.attachment;
+      switch (type) {
+        case kPreConn: {
+          Conn& conn = cc.pre_conns[static_cast<std::size_t>(i)];
+          return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp, res,
+                                     nullptr, true),
+                       conn.state, conn.label);
+        }
+        case kApproach:
+          return apply(w.checkMotion(arm, g.pregrasp, g.grasp, res, nullptr, true),
+                       cc.approach_state, cc.approach_label);
+        case kLiftEdge:
+          return apply(w.checkMotion(arm, g.grasp, g.lift, res, att, true), cc.lift_state,
+                       cc.lift_label);
+        case kLiftConn: {
+          Conn& conn = cc.lift_conns[static_cast<std::size_t>(i)];
+          return apply(
+              w.checkMotion(arm, g.lift, rm.q[static_cast<std::size_t>(conn.v)], res, att, true),
+              conn.state, conn.label);
+        }
+        case kCarry: {
+          const Edge& e = rm.edges[static_cast<std::size_t>(i)];
+          auto& slot = cc.carry[i];
+          return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
+                                     rm.q[static_cast<std::size_t>(e.v)], res, att, true),
+                       slot.first, slot.second);
+        }
+        default:
+          label.reset();
+          return true;
+      }
+    }
+
+    bool isGoal(std::uint64_t n) const {
+      const std::uint64_t type = typeOf(n);
+      if (!oc) return type == kA && vertOf(n) == plain_goal;
+      if (kind == ActionKind::Grasp) return type == kLift;
+      return type == kGoal || (type == kC && vertOf(n) == 0);
+    }
+
+    double remaining(const CandCache& cc) const {
+      return cc.approach_len + cc.lift_len +
+             (kind == ActionKind::Remove ? cc.lift_drop + dh_len : 0.0);
+    }
+
+    double heuristic(std::uint64_t n) {
+      const std::uint64_t type = typeOf(n);
+      const int v = vertOf(n);
+      if (!oc) return detail::distance(rm.q[static_cast<std::size_t>(v)], *home);
+      switch (type) {
+        case kA: {
+          double& h = h_a[static_cast<std::size_t>(v)];
+          if (h < 0.0) {
+            h = std::numeric_limits<double>::infinity();
+            for (const CandCache& cc : oc->cands)
+              h = std::min(
+                  h, detail::distance(rm.q[static_cast<std::size_t>(v)], cc.cand.grasp.pregrasp) +
+                         remaining(cc));
+          }
+          return h;
+        }
+        case kPre:
+          return remaining(oc->cands[static_cast<std::size_t>(candOf(n))]);
+        case kGr: {
+          const CandCache& cc = oc->cands[static_cast<std::size_t>(candOf(n))];
+          return remaining(cc) - cc.approach_len;
+        }
+        case kLift: {
+          const CandCache& cc = oc->cands[static_cast<std::size_t>(candOf(n))];
+          return remaining(cc) - cc.approach_len - cc.lift_len;
+        }
+        case kB:
+          return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[1]) + dh_len;
+        case kC:
+          return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[0]);
+        default:
+          return 0.0;
+      }
+    }
+  };
+
+  void ensureDropHome(ArmId arm, Roadmap& rm) {
+    if (rm.dh_known) return;
+    Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, {}, 0.0, &rm.q[0]};
+    const auto r = searcher.search(g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode,
+                                   settings.max_labels);
+    rm.dh_known = true;
+    rm.dh_free = r.found && r.cover.none();
+    rm.dh_vertices.clear();
+    rm.dh_edges.clear();
+    if (rm.dh_free) {
+      for (auto n : r.path) rm.dh_vertices.push_back(vertOf(n));
+      for (auto t : r.tokens) rm.dh_edges.push_back(vertOf(t));
+      rm.dh_len = r.length;
+    }
+  }
+
+  MotionResult query(const MotionQuery& query);
+};
+
+McrPlanner::McrPlanner(const PlannerSettings& settings, PlanningWorld& world)
+    : impl_(std::make_unique<Impl>(settings, world)) {}
+
+McrPlanner::McrPlanner(const PlannerSettings& settings, std::unique_ptr<PlanningWorld> world)
+    : owned_(std::move(world)), impl_(std::make_unique<Impl>(settings, *owned_)) {}
+
+McrPlanner::~McrPlanner() = default;
+
+int McrPlanner::numObjects() const { return impl_->world.numObjects(); }
+std::string McrPlanner::objectName(ObjectId object) const {
+  return impl_->world.objectName(object);
+}
+void McrPlanner::prepare(ArmId arm) { impl_->roadmap(arm); }
+RoadmapStats McrPlanner::roadmapStats(ArmId arm) const {
+  const Roadmap& rm = impl_->roadmaps.at(static_cast<std::size_t>(arm));
+  RoadmapStats s = rm.stats;
+  s.vertices = rm.q.size();
+  s.edges = rm.edges.size();
+  return s;
+}
+
+MotionResult McrPlanner::query(const MotionQuery& query) { return impl_->query(query); }
+
+MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
+  const auto t0 = Clock::now();
+  const std::uint64_t c0 = world.collisionChecks();
+  MotionResult result;
+  const auto finish = [&](MotionResult& r) -> MotionResult {
+    r.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.stats.collision_checks = world.collisionChecks() - c0;
+    return r;
+  };
+  Roadmap& rm = roadmap(q.arm);
+  ObjectCache* oc = &objectCache(q.arm, q.object, rm);
+  if (oc->cands.empty()) {
+    result.reason = "no reachable grasp";
+    return finish(result);
+  }
+  const ObjectSet keep = detail::keepMask(q.object, q.gone);
+  McrSearchResult sr;
+  for (int round = 0;; ++round) {
+    if (q.kind == ActionKind::Remove) ensureDropHome(q.arm, rm);
+    Graph g{*this,
+            q.arm,
+            rm,
+            oc,
+            q.kind,
+            0,
+            std::vector<double>(rm.q.size(), -1.0),
+            rm.dh_free ? rm.dh_len : detail::distance(rm.q[1], rm.q[0]),
+            &rm.q[0]};
+    sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, settings.mcr_mode,
+                         settings.max_labels);
+    ++result.stats.paths_computed;
+    if (!sr.found && sr.truncated) {
+      sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, McrMode::Greedy,
+                           settings.max_labels);
+      ++result.stats.paths_computed;
+    }
+    if (sr.found || round >= settings.max_densify_rounds) break;
+    densify(q.arm, rm);
+    oc = &objectCache(q.arm, q.object, rm);
+  }
+  if (!sr.found) {
+    result.reason =
+        "no path in the roadmap for any of " + std::to_string(oc->cands.size()) + " grasps";
+    return finish(result);
+  }
+
+  // Path reconstruction: waypoints, segment labels, phase boundaries.
+  std::vector<JointVector> pts;
+  std::vector<ObjectSet> labels;  // labels[i]: segment pts[i] -> pts[i + 1]
+  std::size_t pre = 0, gr = 0, lift = 0, drop = 0;
+  const detail::Candidate* cand = nullptr;
+  for (std::size_t k = 0; k < sr.path.size(); ++k) {
+    const std::uint64_t n = sr.path[k];
+    const std::uint64_t type = typeOf(n);
+    if (k > 0) {
+      // Label of the edge just traversed (cached by the search).
+      const std::uint64_t t = sr.tokens[k - 1];
+      ObjectSet l;
+      const int tc = candOf(t), ti = vertOf(t);
+      switch (typeOf(t)) {
+        case kRm:
+          l = rm.edges[static_cast<std::size_t>(ti)].label;
+          break;
+        case kPreConn:
+          l = oc->cands[static_cast<std::size_t>(tc)].pre_conns[static_cast<std::size_t>(ti)].label;
+          break;
+        case kApproach:
+          l = oc->cands[static_cast<std::size_t>(tc)].approach_label;
+          break;
+        case kLiftEdge:
+          l = oc->cands[static_cast<std::size_t>(tc)].lift_label;
+          break;
+        case kLiftConn:
+          l = oc->cands[static_cast<std::size_t>(tc)]
+                  .lift_conns[static_cast<std::size_t>(ti)]
+                  .label;
+          break;
+        case kCarry:
+          l = oc->cands[static_cast<std::size_t>(tc)].carry[ti].second;
+          break;
+        default:
+          break;
+      }
+      if (type == kC && typeOf(sr.path[k - 1]) == kB) continue;  // hand opens at drop
+      if (type == kGoal) {
+        for (std::size_t e = 0; e < rm.dh_edges.size(); ++e) {
+          labels.push_back(rm.edges[static_cast<std::size_t>(rm.dh_edges[e])].label & keep);
+          pts.push_back(rm.q[static_cast<std::size_t>(rm.dh_vertices[e + 1])]);
+        }
+        continue;
+      }
+      labels.push_back(l & keep);
+    }
+    switch (type) {
+      case kPre:
+        cand = &oc->cands[static_cast<std::size_t>(candOf(n))].cand;
+        pre = pts.size();
+        pts.push_back(cand->grasp.pregrasp);
+        break;
+      case kGr:
+        gr = pts.size();
+        pts.push_back(cand->grasp.grasp);
+        break;
+      case kLift:
+        lift = pts.size();
+        pts.push_back(cand->grasp.lift);
+        break;
+      default:
+        if (type == kB && vertOf(n) == 1) drop = pts.size();
+        pts.push_back(rm.q[static_cast<std::size_t>(vertOf(n))]);
+    }
+  }
+  ObjectSet cover;
+  for (const auto& l : labels) cover |= l;
+
+  // Shortcut the planned parts, each with its own attachment.
+  std::vector<JointVector> out;
+  std::vector<ObjectSet> out_labels;
+  const auto part = [&](std::size_t a, std::size_t b, const collision::Attachment* att) {
+    std::vector<JointVector> p(pts.begin() + static_cast<std::ptrdiff_t>(a),
+                               pts.begin() + static_cast<std::ptrdiff_t>(b) + 1);
+    std::vector<ObjectSet> l(labels.begin() + static_cast<std::ptrdiff_t>(a),
+                             labels.begin() + static_cast<std::ptrdiff_t>(b));
+    if (settings.shortcut)
+      detail::shortcut(world, q.arm, p, l, att, cover, keep, settings.resolution);
+    if (!out.empty()) p.erase(p.begin());
+    out.insert(out.end(), p.begin(), p.end());
+    out_labels.insert(out_labels.end(), l.begin(), l.end());
+  };
+  auto path = std::make_shared<ActionPath>();
+  path->arm = q.arm;
+  path->object = q.object;
+  path->kind = q.kind;
+  path->tcp_T_object = cand->attachment.tcp_T_object;
+  part(0, pre, nullptr);
+  part(pre, gr, nullptr);
+  path->grasp_index = out.size() - 1;
+  part(gr, lift, &cand->attachment);
+  if (q.kind == ActionKind::Remove) {
+    part(lift, drop, &cand->attachment);
+    path->release_index = out.size() - 1;
+    part(drop, pts.size() - 1, nullptr);
+  }
+  if (q.kind != ActionKind::Remove) path->release_index = out.size();
+  path->waypoints = std::move(out);
+  for (const auto& l : out_labels) result.blocking_set |= l;
+  result.blocking_set &= keep;
+  result.status = MotionStatus::Found;
+  result.path = std::move(path);
+  return finish(result);
+}
+
+}  // namespace duet::planning

@@ -1,0 +1,352 @@
+#include "duet/planning/rrtconnect_planner.hpp"
+
+#include <chrono>
+#include <limits>
+#include <optional>
+#include <random>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "action_tools.hpp"
+#include "duet/core/error.hpp"
+
+namespace duet::planning {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  return h;
+}
+
+/// Uniform sampler with its own seeded generator: RRT-Connect's only source of randomness
+/// (with linear nearest neighbours), so each call is reproducible on its own.
+class SeededSampler final : public ob::StateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint64_t seed)
+      : ob::StateSampler(space), gen_(seed) {}
+  void sampleUniform(ob::State* state) override {
+    const auto* rv = space_->as<ob::RealVectorStateSpace>();
+    const auto& b = rv->getBounds();
+    auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    for (std::size_t j = 0; j < b.low.size(); ++j)
+      s->values[j] = b.low[j] + (b.high[j] - b.low[j]) * uniform01(gen_);
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    const auto* rv = space_->as<ob::RealVectorStateSpace>();
+    const auto& b = rv->getBounds();
+    auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    const auto* n = near->as<ob::RealVectorStateSpace::StateType>();
+    for (std::size_t j = 0; j < b.low.size(); ++j)
+      s->values[j] =
+          std::clamp(n->values[j] + distance * (2.0 * uniform01(gen_) - 1.0), b.low[j], b.high[j]);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    sampleUniformNear(state, mean, stddev);
+  }
+
+ private:
+  std::mt19937_64 gen_;
+};
+
+JointVector toJoints(const ob::State* state, int dof) {
+  const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+  JointVector q(dof);
+  for (int j = 0; j < dof; ++j) q[j] = s->values[j];
+  return q;
+}
+
+/// What invalidates a state or motion in one RRT-Connect call.
+struct Validity {
+  PlanningWorld* world;
+  ArmId arm;
+  const collision::Attachment* attached;
+  ObjectSet keep;
+  bool strict;  // removable objects (within keep) invalidate too
+  double resolution;
+  int dof;
+  bool ok(const collision::CheckResult& r) const {
+    return !r.fixed_collision && (!strict || (r.hits & keep).none());
+  }
+};
+
+class StateChecker final : public ob::StateValidityChecker {
+ public:
+  StateChecker(const ob::SpaceInformationPtr& si, const Validity& v)
+      : ob::StateValidityChecker(si), v_(v) {}
+  bool isValid(const ob::State* state) const override {
+    return v_.ok(v_.world->checkState(v_.arm, toJoints(state, v_.dof), v_.attached));
+  }
+
+ private:
+  Validity v_;
+};
+
+class MotionChecker final : public ob::MotionValidator {
+ public:
+  MotionChecker(const ob::SpaceInformationPtr& si, const Validity& v)
+      : ob::MotionValidator(si), v_(v) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = v_.ok(v_.world->checkMotion(v_.arm, toJoints(s1, v_.dof), toJoints(s2, v_.dof),
+                                                v_.resolution, v_.attached, true));
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    const JointVector a = toJoints(s1, v_.dof), b = toJoints(s2, v_.dof);
+    const double span = (b - a).cwiseAbs().maxCoeff();
+    const int steps = std::max(1, static_cast<int>(std::ceil(span / v_.resolution)));
+    for (int i = 1; i <= steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      if (!v_.ok(v_.world->checkState(v_.arm, a + (b - a) * t, v_.attached))) {
+        last_valid.second = static_cast<double>(i - 1) / steps;
+        if (last_valid.first)
+          si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+        invalid_++;
+        return false;
+      }
+    }
+    valid_++;
+    return true;
+  }
+
+ private:
+  Validity v_;
+};
+
+/// A planned polyline with the labels (within keep) of its segments.
+struct Segment {
+  std::vector<JointVector> points;
+  std::vector<ObjectSet> labels;
+  ObjectSet set() const {
+    ObjectSet s;
+    for (const auto& l : labels) s |= l;
+    return s;
+  }
+};
+
+}  // namespace
+
+struct RrtConnectPlanner::Impl {
+  PlannerSettings settings;
+  PlanningWorld& world;
+  std::array<std::vector<std::optional<std::vector<detail::Candidate>>>, kNumArms> candidates;
+
+  Impl(const PlannerSettings& s, PlanningWorld& w) : settings(s), world(w) {
+    for (auto& c : candidates) c.resize(static_cast<std::size_t>(w.numObjects()));
+  }
+
+  const std::vector<detail::Candidate>& candidatesOf(ArmId arm, ObjectId object) {
+    auto& slot = candidates.at(static_cast<std::size_t>(arm)).at(static_cast<std::size_t>(object));
+    if (!slot) slot = detail::prepareCandidates(world, arm, object);
+    return *slot;
+  }
+
+  /// One RRT-Connect call from a to b; nullopt when it finds nothing within the budget.
+  std::optional<std::vector<JointVector>> rrt(ArmId arm, const JointVector& a, const JointVector& b,
+                                              const Validity& v, int iterations, std::uint64_t seed,
+                                              MotionStats& stats) {
+    const int dof = world.dof(arm);
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
+    ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
+    const JointVector lo = world.lowerLimits(arm), hi = world.upperLimits(arm);
+    for (int j = 0; j < dof; ++j) {
+      bounds.setLow(static_cast<unsigned>(j), lo[j]);
+      bounds.setHigh(static_cast<unsigned>(j), hi[j]);
+    }
+    space->setBounds(bounds);
+    space->setStateSamplerAllocator(
+        [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<StateChecker>(si, v));
+    si->setMotionValidator(std::make_shared<MotionChecker>(si, v));
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+    for (int j = 0; j < dof; ++j) {
+      start[static_cast<unsigned>(j)] = a[j];
+      goal[static_cast<unsigned>(j)] = b[j];
+    }
+    pdef->setStartAndGoalStates(start, goal);
+    auto planner = std::make_shared<og::RRTConnect>(si);
+    planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    if (settings.rrt_range > 0.0) planner->setRange(settings.rrt_range);
+    planner->setProblemDefinition(pdef);
+    int count = 0;
+    const auto t0 = Clock::now();
+    const double limit = settings.rrt_time_limit_s;
+    const ob::PlannerTerminationCondition ptc([&] {
+      return ++count > iterations ||
+             (limit > 0.0 && std::chrono::duration<double>(Clock::now() - t0).count() > limit);
+    });
+    ++stats.paths_computed;
+    const ob::PlannerStatus status = planner->solve(ptc);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    std::vector<JointVector> out;
+    for (std::size_t i = 0; i < path->getStateCount(); ++i)
+      out.push_back(toJoints(path->getState(i), dof));
+    out.front() = a;
+    out.back() = b;
+    return out;
+  }
+
+  /// Plans a -> b strictly, then relaxed; labels collected at the resolution.
+  std::optional<Segment> plan(ArmId arm, const JointVector& a, const JointVector& b,
+                              const collision::Attachment* att, const ObjectSet& keep,
+                              std::uint64_t seed, MotionStats& stats) {
+    Validity v{&world, arm, att, keep, true, settings.resolution, world.dof(arm)};
+    auto pts = rrt(arm, a, b, v, settings.rrt_strict_iterations, mix(seed, 1), stats);
+    if (!pts) {
+      v.strict = false;
+      pts = rrt(arm, a, b, v, settings.rrt_relaxed_iterations, mix(seed, 2), stats);
+    }
+    if (!pts) return std::nullopt;
+    Segment s;
+    s.points = std::move(*pts);
+    for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+      const auto r =
+          world.checkMotion(arm, s.points[i], s.points[i + 1], settings.resolution, att, true);
+      if (r.fixed_collision) return std::nullopt;  // cannot happen: motions were validated
+      s.labels.push_back(r.hits & keep);
+    }
+    return s;
+  }
+
+  MotionResult query(const MotionQuery& q);
+};
+
+RrtConnectPlanner::RrtConnectPlanner(const PlannerSettings& settings, PlanningWorld& world)
+    : impl_(std::make_unique<Impl>(settings, world)) {}
+RrtConnectPlanner::RrtConnectPlanner(const PlannerSettings& settings,
+                                     std::unique_ptr<PlanningWorld> world)
+    : owned_(std::move(world)), impl_(std::make_unique<Impl>(settings, *owned_)) {}
+RrtConnectPlanner::~RrtConnectPlanner() = default;
+int RrtConnectPlanner::numObjects() const { return impl_->world.numObjects(); }
+std::string RrtConnectPlanner::objectName(ObjectId object) const {
+  return impl_->world.objectName(object);
+}
+MotionResult RrtConnectPlanner::query(const MotionQuery& query) { return impl_->query(query); }
+
+MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
+  const auto t0 = Clock::now();
+  const std::uint64_t c0 = world.collisionChecks();
+  MotionResult result;
+  const auto finish = [&](MotionResult& r) -> MotionResult {
+    r.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.stats.collision_checks = world.collisionChecks() - c0;
+    return r;
+  };
+  DUET_THROW_UNLESS(q.arm >= 0 && q.arm < kNumArms,
+                    "rrtconnect: arm index " + std::to_string(q.arm));
+  DUET_THROW_UNLESS(q.object >= 0 && q.object < world.numObjects(),
+                    "rrtconnect: object index " + std::to_string(q.object) + " out of range");
+  const auto& cands = candidatesOf(q.arm, q.object);
+  if (cands.empty()) {
+    result.reason = "no reachable grasp";
+    return finish(result);
+  }
+  const ObjectSet keep = detail::keepMask(q.object, q.gone);
+  const JointVector home = world.home(q.arm), drop = world.drop(q.arm);
+  const std::uint64_t qseed = mix(mix(mix(settings.seed, static_cast<std::uint64_t>(q.arm)),
+                                      static_cast<std::uint64_t>(q.object)),
+                                  static_cast<std::uint64_t>(q.kind));
+  std::optional<Segment> back;  // drop -> home, planned once per query
+  bool back_tried = false;
+
+  std::shared_ptr<ActionPath> best;
+  ObjectSet best_set;
+  double best_len = std::numeric_limits<double>::infinity();
+  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+    const auto& c = cands[ci];
+    const auto& g = c.grasp;
+    const auto approach =
+        world.checkMotion(q.arm, g.pregrasp, g.grasp, settings.resolution, nullptr, true);
+    const auto lifting =
+        world.checkMotion(q.arm, g.grasp, g.lift, settings.resolution, &c.attachment, true);
+    if (approach.fixed_collision || lifting.fixed_collision) continue;
+    const std::uint64_t cseed = mix(qseed, ci);
+    auto to_pre = plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats);
+    if (!to_pre) continue;
+    std::optional<Segment> carry;
+    if (q.kind == ActionKind::Remove) {
+      carry = plan(q.arm, g.lift, drop, &c.attachment, keep, mix(cseed, 20), result.stats);
+      if (!carry) continue;
+      if (!back_tried) {
+        back = plan(q.arm, drop, home, nullptr, keep, mix(qseed, 30), result.stats);
+        back_tried = true;
+      }
+      if (!back) break;
+    }
+    std::optional<Segment> back_used = back;
+    ObjectSet set = to_pre->set() | (approach.hits & keep) | (lifting.hits & keep);
+    if (carry) set |= carry->set() | back->set();
+    if (settings.shortcut) {
+      detail::shortcut(world, q.arm, to_pre->points, to_pre->labels, nullptr, set, keep,
+                       settings.resolution);
+      if (carry) {
+        detail::shortcut(world, q.arm, carry->points, carry->labels, &c.attachment, set, keep,
+                         settings.resolution);
+        back_used = *back;
+        detail::shortcut(world, q.arm, back_used->points, back_used->labels, nullptr, set, keep,
+                         settings.resolution);
+      }
+      set = to_pre->set() | (approach.hits & keep) | (lifting.hits & keep);
+      if (carry) set |= carry->set() | back_used->set();
+    }
+    auto path = std::make_shared<ActionPath>();
+    path->arm = q.arm;
+    path->object = q.object;
+    path->kind = q.kind;
+    path->tcp_T_object = c.attachment.tcp_T_object;
+    path->waypoints = to_pre->points;
+    path->waypoints.push_back(g.grasp);
+    path->grasp_index = path->waypoints.size() - 1;
+    path->waypoints.push_back(g.lift);
+    if (carry) {
+      path->waypoints.insert(path->waypoints.end(), carry->points.begin() + 1, carry->points.end());
+      path->release_index = path->waypoints.size() - 1;
+      path->waypoints.insert(path->waypoints.end(), back_used->points.begin() + 1,
+                             back_used->points.end());
+    } else {
+      path->release_index = path->waypoints.size();
+    }
+    const double len = detail::pathLength(path->waypoints);
+    if (!best || set.count() < best_set.count() ||
+        (set.count() == best_set.count() && len < best_len)) {
+      best = path;
+      best_set = set;
+      best_len = len;
+    }
+    if (best_set.none() && settings.rrt_stop_at_free) break;
+  }
+  if (!best) {
+    result.reason =
+        "RRT-Connect found no path for any of " + std::to_string(cands.size()) + " grasps";
+    return finish(result);
+  }
+  result.status = MotionStatus::Found;
+  result.blocking_set = best_set;
+  result.path = std::move(best);
+  return finish(result);
+}
+
+}  // namespace duet::planning
