@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "duet/robot/robot_model.hpp"
@@ -14,22 +15,43 @@ void forwardKinematics(const ArmModel& arm, const double* q, Pose* link_poses) n
 Pose flangePose(const ArmModel& arm, const JointVector& q);
 /// World pose of the grasp frame (TCP).
 Pose tcpPose(const ArmModel& arm, const JointVector& q);
+/// World pose of the grasp frame (TCP) at joint values `q` (arm.dof() values). Allocation-free.
+Pose tcpPose(const ArmModel& arm, const double* q) noexcept;
 
 /// Settings of inverseKinematics.
 struct IkSettings {
-  double tolerance = 1e-9;     ///< position (m) and orientation (rad) residual accepted
-  int numeric_restarts = 20;   ///< damped least squares restarts for non-UR chains
+  double tolerance = 1e-9;    ///< position (m) and orientation (rad) residual accepted
+  int numeric_restarts = 20;  ///< damped least squares restarts for non-UR chains
   int numeric_iterations = 200;
   std::uint64_t seed = 1;
+  /// At a UR wrist singularity (|sin q5| ~ 0) only q4 + q6 is determined: q6 takes this value.
+  double singular_q6 = 0.0;
 };
 
 /// Every joint solution that puts the TCP at `world_T_tcp`, inside the joint limits
 /// (closed form, up to 8, for UR chains; damped least squares with restarts otherwise).
 /// Solutions are shifted by 2*pi into the limits; duplicates are removed.
+/// One representative per branch is returned: each joint value is taken in (-pi, pi] when that
+/// is inside the limits, else shifted by 2*pi into them (a branch with no such value is
+/// dropped). For +-2*pi joints the other representative (value -+ 2*pi) is equally valid; use
+/// nearestEquivalent() to pick the one closest to a reference configuration.
+/// Every returned solution reproduces the pose to `settings.tolerance` (checked by FK).
 std::vector<JointVector> inverseKinematics(const ArmModel& arm, const Pose& world_T_tcp,
                                            const IkSettings& settings = {});
 
-/// True when q is inside the arm's joint limits.
+/// True when q is inside the arm's joint limits (to 1e-9 rad).
 bool withinLimits(const ArmModel& arm, const JointVector& q);
+
+/// `q` with each joint shifted by a multiple of 2*pi, inside the limits, as close as possible
+/// to `reference` (same TCP pose, shortest joint-space way from `reference`).
+JointVector nearestEquivalent(const ArmModel& arm, const JointVector& q,
+                              const JointVector& reference);
+
+/// Position (m) and rotation angle (rad) between two poses.
+struct PoseError {
+  double position = 0.0;
+  double rotation = 0.0;
+};
+PoseError poseError(const Pose& a, const Pose& b);
 
 }  // namespace duet::robot

@@ -10,6 +10,9 @@
 
 namespace duet::robot {
 
+/// Largest number of joints in one arm chain (forward kinematics works on the stack).
+inline constexpr int kMaxArmDof = 16;
+
 /// Limits of one revolute joint (rad, rad/s, rad/s^2).
 struct JointLimits {
   double lower = -2 * M_PI;
@@ -20,23 +23,23 @@ struct JointLimits {
 
 /// A collision primitive rigidly attached to a link of an arm (or to the world for the cell).
 struct CollisionBody {
-  std::string name;          ///< e.g. "R1_forearm_link/0"
+  std::string name;  ///< e.g. "R1_forearm_link/0"
   Shape shape;
-  int link = -1;             ///< index into ArmModel::links; -1: fixed in the world
+  int link = -1;                   ///< index into ArmModel::links; -1: fixed in the world
   Pose origin = Pose::Identity();  ///< link frame <- shape frame (world <- shape when link = -1)
 };
 
 /// A link moved by an arm: the last joint before it and its offset from that joint's frame.
 struct ArmLink {
   std::string name;
-  int joint = -1;                   ///< index into ArmModel::joints; -1: rigid with the arm base
-  Pose offset = Pose::Identity();   ///< joint frame (after rotation) <- link frame
+  int joint = -1;                  ///< index into ArmModel::joints; -1: rigid with the arm base
+  Pose offset = Pose::Identity();  ///< joint frame (after rotation) <- link frame
 };
 
 /// A revolute joint of an arm's serial chain.
 struct ArmJoint {
-  std::string name;                 ///< the URDF joint name, e.g. "R1_shoulder_pan_joint"
-  Pose origin = Pose::Identity();   ///< previous joint frame (or arm base) <- this joint at q = 0
+  std::string name;                ///< the URDF joint name, e.g. "R1_shoulder_pan_joint"
+  Pose origin = Pose::Identity();  ///< previous joint frame (or arm base) <- this joint at q = 0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in this joint's frame
   JointLimits limits;
 };
@@ -51,6 +54,7 @@ struct UrParameters {
 struct ArmModel {
   std::string name;                    ///< "R1" or "R2"
   std::string base_link, tip_link;     ///< URDF link names of the chain's ends
+  std::string tcp_link;                ///< URDF link of the grasp frame (rigid with tip_link)
   Pose base_pose = Pose::Identity();   ///< world <- base_link
   std::vector<ArmJoint> joints;        ///< chain order, base to tip
   std::vector<ArmLink> links;          ///< every link whose pose depends on this arm's joints
@@ -62,13 +66,15 @@ struct ArmModel {
   /// Indices into RobotModel::cell_bodies this arm's bodies are never checked against
   /// (its own base on the mount).
   std::vector<std::pair<int, int>> cell_exclusions;  ///< (body index, cell body index)
-  JointVector home;                    ///< clear of the table
-  JointVector drop;                    ///< where it releases removed objects, outside the table
-  bool has_ur_kinematics = false;      ///< closed-form IK applies (chain is a UR arm)
+  JointVector home;                                  ///< clear of the table
+  JointVector drop;                ///< where it releases removed objects, outside the table
+  bool has_ur_kinematics = false;  ///< closed-form IK applies (chain is a UR arm)
   UrParameters ur;
 
   int dof() const { return static_cast<int>(joints.size()); }
   std::vector<std::string> jointNames() const;
+  /// Index into `links` of the link named `link_name`, or -1.
+  int linkIndex(const std::string& link_name) const;
 };
 
 /// The table's top surface (z = 0 in the world) as an axis-aligned rectangle.
@@ -80,8 +86,8 @@ struct Table {
 /// A dual-arm cell: two arms plus the fixed bodies of the cell (table, mount, torso).
 /// Immutable once loaded; shared by every planner and query (per-query scratch lives elsewhere).
 struct RobotModel {
-  std::string name;                    ///< "dual_ur5"
-  std::string source;                  ///< file it was loaded from
+  std::string name;    ///< "dual_ur5"
+  std::string source;  ///< file it was loaded from
   std::array<ArmModel, kNumArms> arms;
   std::vector<CollisionBody> cell_bodies;  ///< link = -1, origin in the world frame
   Table table;

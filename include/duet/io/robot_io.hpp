@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+
+#include "duet/robot/robot_model.hpp"
+
+namespace duet::io {
+
+/// Loads a dual-arm cell from a URDF plus a small YAML description of its two arm chains.
+///
+/// `name_or_path` is either a shipped robot's name ("dual_ur5" -> <data dir>/robots/
+/// dual_ur5.yaml, see dataDirectory()) or a path to a description file (.yaml/.yml):
+/// ```yaml
+/// name: dual_ur5                # optional, default: the file's stem
+/// urdf: dual_ur5.urdf           # relative to the description file
+/// table_link: table             # optional: link whose box is the table (top at z = 0)
+/// arms:                         # exactly R1 and R2
+///   R1:
+///     base_link: R1_base_link   # chain start (rigidly attached to the URDF root)
+///     tip_link: R1_flange       # chain end (the flange)
+///     tcp_link: R1_tcp          # optional (default tip_link): grasp frame, rigid with the tip
+///     home: [...]               # one value per revolute joint of the chain (rad)
+///     drop: [...]
+///     ur_kinematics: true       # optional: chain follows UR standard DH -> closed-form IK
+///     max_acceleration: 3.0     # optional (rad/s^2), every joint
+///     self_collision_exclusions: [[R1_forearm_link, R1_wrist_1_link]]  # optional
+///     cell_exclusions: [[R1_base_link, mount]]   # optional (arm link, cell link)
+/// ```
+/// ArmModel::links holds the base link (joint -1) and every link below it (links behind a
+/// non-chain joint are taken rigid at that joint's zero); cell bodies are the collision
+/// bodies of every other link, posed in the world. Collision elements whose name ends in
+/// "capsule" and hold a cylinder become Shape::capsule(radius, length) (length = segment).
+/// Self-collision pairs: every pair of the arm's bodies except those on the same or on
+/// adjacent joint groups (links rigid with one joint form a group; the base link is group -1)
+/// and the listed exclusions. Cell exclusions: the base link's bodies against the bodies of
+/// the link it is mounted on, plus the listed pairs.
+/// @throws duet::Error with one line naming the file (and line and key) on a missing file,
+/// bad YAML or URDF, unknown key or link, wrong sizes, or home/drop outside the limits.
+robot::RobotModel loadRobot(const std::string& name_or_path);
+
+}  // namespace duet::io
