@@ -24,14 +24,15 @@ enum class RobotState {
 
 /// One node of the manipulation task graph G (paper IV-A, Fig. 1(a)), as plain data.
 struct GraphNode {
-  ObjectId object = -1;                        ///< the node's id: the object it represents
-  std::vector<ObjectId> roots;                 ///< root id(s): the targets it serves
-  std::map<ObjectId, int> root_cost;           ///< per root: objects to remove up to the root
-  std::array<int, kNumArms> local_cost{};      ///< per robot: its siblings under the same arc
-  std::array<RobotState, kNumArms> state{};    ///< per robot
-  std::array<ObjectSet, kNumArms> blocking_set;  ///< per robot: SO_ij (children of the arc)
+  ObjectId object = -1;                           ///< the node's id: the object it represents
+  std::vector<ObjectId> roots;                    ///< root id(s): the targets it serves
+  std::map<ObjectId, int> root_cost;              ///< per root: objects to remove up to the root
+  std::array<int, kNumArms> local_cost{};         ///< per robot: its siblings under the same arc
+  std::array<RobotState, kNumArms> state{};       ///< per robot
+  std::array<ObjectSet, kNumArms> blocking_set;   ///< per robot: SO_ij (children of the arc)
   std::array<std::string, kNumArms> null_reason;  ///< why Null ("unreachable", "loop via O2")
-  std::vector<ObjectId> parents;               ///< nodes whose blocking set holds this one
+  std::vector<ObjectId> parents;                  ///< nodes whose blocking set holds this one
+  bool is_target = false;                         ///< a root of G (a target object)
 };
 
 /// One action of a plan: `arm` removes or grasps `object`. It may run once every object in
@@ -63,9 +64,9 @@ enum class PlanStatus { Solved, NoSolution };
 /// The result of the task-level planner (Algorithm 1 + taskDistribution).
 struct Plan {
   PlanStatus status = PlanStatus::NoSolution;
-  std::string reason;                      ///< why there is no solution
-  std::vector<Step> steps;                 ///< TS; empty when NoSolution
-  std::vector<GraphNode> graph;            ///< the final manipulation task graph
+  std::string reason;            ///< why there is no solution
+  std::vector<Step> steps;       ///< TS; empty when NoSolution
+  std::vector<GraphNode> graph;  ///< the final manipulation task graph
   std::array<ArmStats, kNumArms> stats{};
   double planning_time_s = 0.0;
 
