@@ -35,6 +35,9 @@ inline std::vector<ObjectId> members(const ObjectSet& set) {
 /// True when every member of `a` is in `b`.
 inline bool isSubset(const ObjectSet& a, const ObjectSet& b) { return (a & ~b).none(); }
 
-inline std::string armName(ArmId arm) { return "R" + std::to_string(arm + 1); }
+inline std::string armName(ArmId arm) {
+  std::string name = "R";  // not "R" + std::string: GCC 12 -Wrestrict false positive (PR105651)
+  return name.append(std::to_string(arm + 1));
+}
 
 }  // namespace duet
