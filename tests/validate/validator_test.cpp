@@ -1,0 +1,247 @@
+#include "duet/validate/validator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "duet/core/error.hpp"
+#include "validate/toy_cell.hpp"
+
+namespace duet::validate {
+namespace {
+
+using nlohmann::json;
+using testing::cylinder;
+using testing::toyRobot;
+using testing::toyScene;
+
+/// A trajectory moving linearly from `from` to `to` (two joints) between t0 and t1, sampled
+/// every 0.1 s.
+json linear(const std::string& arm, double t0, double t1, std::array<double, 2> from,
+            std::array<double, 2> to) {
+  json points = json::array();
+  const int n = std::max(1, static_cast<int>(std::round((t1 - t0) / 0.1)));
+  for (int k = 0; k <= n; ++k) {
+    const double u = static_cast<double>(k) / n;
+    points.push_back({{"t", t0 + u * (t1 - t0)},
+                      {"q", {from[0] + u * (to[0] - from[0]), from[1] + u * (to[1] - from[1])}}});
+  }
+  return {{"joint_names", {arm + "_joint0", arm + "_joint1"}}, {"points", points}};
+}
+
+json concat(json a, const json& b) {
+  for (std::size_t k = 1; k < b["points"].size(); ++k) a["points"].push_back(b["points"][k]);
+  return a;
+}
+
+/// R1 grasps T (pi/2 -> 0 in 2 s); R2 removes O (-pi/2 -> 0 in 2 s, back in 2 s): valid.
+json validPlan() {
+  json r1 = {{"object", "T"},
+             {"action", "grasp"},
+             {"grasp_t", 2.0},
+             {"trajectory", linear("R1", 0, 2, {M_PI / 2, 0}, {0, 0})}};
+  json r2 = {{"object", "O"},
+             {"action", "remove"},
+             {"grasp_t", 2.0},
+             {"release_t", 4.0},
+             {"trajectory", concat(linear("R2", 0, 2, {-M_PI / 2, 0}, {0, 0}),
+                                   linear("R2", 2, 4, {0, 0}, {-M_PI / 2, 0}))}};
+  return {{"status", "solved"}, {"steps", {{{"R1", r1}, {"R2", r2}}}}};
+}
+
+ValidationResult run(const scene::Scene& scene, const json& plan) {
+  return validatePlan(toyRobot(), scene, parsePlanJson(plan.dump(), "plan.json"));
+}
+
+TEST(Validator, PassesAHandMadeValidPlan) {
+  const ValidationResult r = run(toyScene(), validPlan());
+  EXPECT_TRUE(r.valid) << r.first_violation;
+  EXPECT_GT(r.samples_checked, 800u);  // every 5 ms over 4 s, plus the points
+  EXPECT_NEAR(r.duration, 4.0, 1e-12);
+  EXPECT_GT(r.pair_checks, 0u);
+}
+
+TEST(Validator, ArmThroughAnObject) {
+  scene::Scene scene = toyScene();
+  // In R1's sweep, 0.495 m from its base at 45 degrees: the forearm capsule (r 0.03) touches the
+  // cylinder (r 0.03) when the arm is within asin(0.06 / 0.495) of 45 degrees: at t = 0.845 s.
+  scene.objects.push_back(cylinder("O2", 0.35, 0.85));
+  const ValidationResult r = run(scene, validPlan());
+  ASSERT_FALSE(r.valid);
+  ASSERT_TRUE(r.violation_t);
+  EXPECT_GE(*r.violation_t, 0.845);
+  EXPECT_LE(*r.violation_t, 0.851);
+  EXPECT_NE(r.first_violation.find("step 1: R1 body 'R1_fore/0' hits object 'O2'"),
+            std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, RemovedObjectIsGoneAfterItsRelease) {
+  // R1 first removes O2 (which stands in its later sweep), then grasps T through O2's place.
+  scene::Scene scene = toyScene();
+  // 0.6 m from R1's base at 45 degrees: on the forearm's sweep.
+  scene.objects.push_back(cylinder("O2", 0.6 * std::cos(M_PI / 4), 0.5 + 0.6 * std::sin(M_PI / 4)));
+  json plan = validPlan();
+  json removal = {{"object", "O2"},
+                  {"action", "remove"},
+                  {"grasp_t", 1.0},
+                  {"release_t", 2.0},
+                  {"trajectory", concat(linear("R1", 0, 1, {M_PI / 2, 0}, {M_PI / 4, 0}),
+                                        linear("R1", 1, 2, {M_PI / 4, 0}, {M_PI / 2, 0}))}};
+  json grasp = {{"object", "T"},
+                {"action", "grasp"},
+                {"grasp_t", 4.0},
+                {"trajectory", linear("R1", 2, 4, {M_PI / 2, 0}, {0, 0})}};
+  plan["steps"] = {{{"R1", removal}, {"R2", nullptr}}, {{"R1", grasp}, {"R2", nullptr}}};
+  scene.objects.erase(scene.objects.begin() + 1);  // no O (R2's object) in this scene
+  ValidationResult r = run(scene, plan);
+  EXPECT_TRUE(r.valid) << r.first_violation;
+  // Without the removal, the grasp sweeps through O2.
+  plan["steps"] = {{{"R1", grasp}, {"R2", nullptr}}};
+  r = run(scene, plan);
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("hits object 'O2'"), std::string::npos) << r.first_violation;
+}
+
+TEST(Validator, VelocityTooHigh) {
+  json plan = validPlan();
+  plan["steps"][0]["R1"]["trajectory"] = linear("R1", 0, 1, {M_PI / 2, 0}, {0, 0});
+  plan["steps"][0]["R1"]["grasp_t"] = 1.0;
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.first_violation,
+            "t=0.000 s: step 1: R1 joint 'R1_joint0' moves at 1.5708 rad/s, limit 1.0000 rad/s");
+}
+
+TEST(Validator, JointLimits) {
+  // R1's first joint swings past pi (limit +-pi): first beyond at the point t = 1.9 s.
+  json plan = validPlan();
+  plan["steps"][0]["R1"]["trajectory"] =
+      concat(linear("R1", 0, 2, {M_PI / 2, 0}, {3.3, 0}), linear("R1", 2, 6, {3.3, 0}, {0, 0}));
+  plan["steps"][0]["R1"]["grasp_t"] = 6.0;
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("t=1.900 s: step 1: R1 joint 'R1_joint0' at 3.2135 rad is "
+                                   "outside its limits [-3.1416, 3.1416]"),
+            std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, WrongJointNames) {
+  json plan = validPlan();
+  plan["steps"][0]["R2"]["trajectory"]["joint_names"] = {"R2_joint0", "shoulder"};
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.first_violation,
+            "step 1: R2 trajectory joint names [R2_joint0, shoulder] do not match the URDF's "
+            "[R2_joint0, R2_joint1]");
+}
+
+TEST(Validator, TargetNotHeld) {
+  json plan = validPlan();
+  plan["steps"][0]["R1"] = nullptr;
+  ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.first_violation, "at the end: target 'T' is not held by any arm");
+  scene::Scene assigned = toyScene();
+  assigned.assign[0] = 1;
+  r = run(assigned, validPlan());
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.first_violation, "at the end: target 'T' is held by R1, assigned to R2");
+}
+
+TEST(Validator, ArmsHitEachOther) {
+  // R1 swings to -pi/2 (along -y through the middle) while R2 swings to +pi/2.
+  json r1 = {{"object", "T"},
+             {"action", "grasp"},
+             {"grasp_t", 6.0},
+             {"trajectory", concat(linear("R1", 0, 4, {M_PI / 2, 0}, {-M_PI / 2, 0}),
+                                   linear("R1", 4, 6, {-M_PI / 2, 0}, {0, 0}))}};
+  json plan = validPlan();
+  plan["steps"][0]["R1"] = r1;
+  plan["steps"][0]["R2"]["trajectory"] = concat(linear("R2", 0, 4, {-M_PI / 2, 0}, {M_PI / 2, 0}),
+                                                linear("R2", 4, 8, {M_PI / 2, 0}, {-M_PI / 2, 0}));
+  plan["steps"][0]["R2"]["grasp_t"] = 2.0;
+  plan["steps"][0]["R2"]["release_t"] = 8.0;
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("R1 body"), std::string::npos) << r.first_violation;
+  EXPECT_NE(r.first_violation.find("hits R2 body"), std::string::npos) << r.first_violation;
+}
+
+TEST(Validator, CarriedObjectHitsAFixedPost) {
+  // A thin post just beyond R2's hand reach but within the carried object's: only the carry
+  // back (after grasp_t = 2 s) hits it.
+  scene::Scene scene = toyScene();
+  scene::Object post =
+      cylinder("post", 0.785 * std::cos(-M_PI / 4), -0.5 + 0.785 * std::sin(-M_PI / 4), 0.005, 0.5);
+  scene.fixed.push_back(post);
+  const ValidationResult r = run(scene, validPlan());
+  ASSERT_FALSE(r.valid);
+  ASSERT_TRUE(r.violation_t);
+  EXPECT_GT(*r.violation_t, 2.0);
+  EXPECT_NE(r.first_violation.find("R2: carried object 'O' hits fixed object 'post'"),
+            std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, ObjectActedOnTwiceAndTargetRemoved) {
+  json plan = validPlan();
+  json again = plan["steps"][0]["R2"];
+  for (auto& p : again["trajectory"]["points"]) p["t"] = p["t"].get<double>() + 4.0;
+  again["grasp_t"] = 6.0;
+  again["release_t"] = 8.0;
+  plan["steps"].push_back({{"R1", nullptr}, {"R2", again}});
+  ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.first_violation, "t=4.000 s: step 2: R2 acts on 'O' again (first in step 1 by R2)");
+
+  plan = validPlan();
+  plan["steps"][0]["R1"]["action"] = "remove";
+  plan["steps"][0]["R1"]["release_t"] = 2.0;
+  r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("removes target 'T'"), std::string::npos) << r.first_violation;
+}
+
+TEST(Validator, TrajectoryMustStartWhereTheArmIs) {
+  json plan = validPlan();
+  plan["steps"][0]["R1"]["trajectory"] = linear("R1", 0, 2, {1.0, 0}, {0, 0});
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("R1 trajectory starts 0.5708 rad away from where the arm is"),
+            std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, GraspFarFromTheObject) {
+  json plan = validPlan();
+  plan["steps"][0]["R1"]["trajectory"] = linear("R1", 0, 2, {M_PI / 2, 0}, {0, 1.0});
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("R1 grasps 'T' with its TCP"), std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, NoSolutionAndAbstractPlans) {
+  const json none = {
+      {"status", "no_solution"}, {"reason", "target T unreachable"}, {"steps", json::array()}};
+  ValidationResult r = run(toyScene(), none);
+  EXPECT_TRUE(r.valid);
+  EXPECT_FALSE(r.note.empty());
+  json abstract = validPlan();
+  abstract["steps"][0]["R1"].erase("trajectory");
+  EXPECT_THROW(run(toyScene(), abstract), Error);
+  json unknown = validPlan();
+  unknown["steps"][0]["R1"]["object"] = "O9";
+  try {
+    run(toyScene(), unknown);
+    FAIL() << "expected duet::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'O9' is not a removable object"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace duet::validate
