@@ -82,7 +82,7 @@ struct CandCache {
   std::uint8_t approach_state = kUnknown, lift_state = kUnknown;
   ObjectSet approach_label, lift_label;
   std::vector<Conn> pre_conns, lift_conns;
-  std::unordered_map<int, std::pair<std::uint8_t, ObjectSet>> carry;  // roadmap edge -> label
+  int carry_class = 0;  // index into ObjectCache::carry (candidates that collide alike share it)
   double approach_len = 0.0, lift_len = 0.0, lift_drop = 0.0;
 };
 
@@ -91,7 +91,17 @@ struct ObjectCache {
   int version = -1;
   std::vector<CandCache> cands;
   std::vector<std::vector<std::pair<int, int>>> pre_at_vertex;  // vertex -> (cand, conn)
+  /// Carry labels per attachment class: roadmap edge -> (state, label).
+  std::vector<std::unordered_map<int, std::pair<std::uint8_t, ObjectSet>>> carry;
 };
+
+/// Attachments collide alike when the object's frame sits at the same place in the TCP frame
+/// and, for objects symmetric about z, with the same z axis (else the same rotation).
+bool sameAttachment(const Pose& a, const Pose& b, bool symmetric_z) {
+  if ((a.translation() - b.translation()).norm() > 1e-6) return false;
+  if (symmetric_z) return (a.linear().col(2) - b.linear().col(2)).norm() < 1e-6;
+  return (a.linear() - b.linear()).norm() < 1e-6;
+}
 
 }  // namespace
 
@@ -231,15 +241,23 @@ struct McrPlanner::Impl {
     ObjectCache& oc = list[static_cast<std::size_t>(object)];
     const JointVector drop = rm.q[1];
     if (!oc.loaded) {
+      const bool symmetric = world.symmetricAboutZ(object);
+      std::vector<Pose> classes;
       for (auto& c : detail::prepareCandidates(world, arm, object)) {
         CandCache cc;
         cc.cand = std::move(c);
+        const Pose& t = cc.cand.attachment.tcp_T_object;
+        std::size_t k = 0;
+        while (k < classes.size() && !sameAttachment(classes[k], t, symmetric)) ++k;
+        if (k == classes.size()) classes.push_back(t);
+        cc.carry_class = static_cast<int>(k);
         const auto& g = cc.cand.grasp;
         cc.approach_len = detail::distance(g.pregrasp, g.grasp);
         cc.lift_len = detail::distance(g.grasp, g.lift);
         cc.lift_drop = detail::distance(g.lift, drop);
         oc.cands.push_back(std::move(cc));
       }
+      oc.carry.resize(classes.size());
       oc.loaded = true;
     }
     if (oc.version != rm.version) {
@@ -333,11 +351,12 @@ struct McrPlanner::Impl {
             const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
             if (ed.state == kInvalid) continue;
             const int other = ed.u == v ? ed.v : ed.u;
-            const auto it = cc.carry.find(e);
-            if (it != cc.carry.end() && it->second.first == kInvalid) continue;
+            const auto& carry = oc->carry[static_cast<std::size_t>(cc.carry_class)];
+            const auto it = carry.find(e);
+            if (it != carry.end() && it->second.first == kInvalid) continue;
             f(pack(kB, uc, static_cast<std::uint64_t>(other)), ed.len,
               pack(kCarry, uc, static_cast<std::uint64_t>(e)),
-              it != cc.carry.end() ? &it->second.second : nullptr);
+              it != carry.end() ? &it->second.second : nullptr);
           }
           if (v == 1) {
             static const ObjectSet kEmpty;
@@ -403,7 +422,7 @@ struct McrPlanner::Impl {
         }
         case kCarry: {
           const Edge& e = rm.edges[static_cast<std::size_t>(i)];
-          auto& slot = cc.carry[i];
+          auto& slot = oc->carry[static_cast<std::size_t>(cc.carry_class)][i];
           return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
                                      rm.q[static_cast<std::size_t>(e.v)], res, att, true),
                        slot.first, slot.second);
@@ -582,7 +601,9 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
                   .label;
           break;
         case kCarry:
-          l = oc->cands[static_cast<std::size_t>(tc)].carry[ti].second;
+          l = oc->carry[static_cast<std::size_t>(
+              oc->cands[static_cast<std::size_t>(tc)].carry_class)][ti]
+                  .second;
           break;
         default:
           break;

@@ -42,6 +42,10 @@ class CollisionPlanningWorld final : public PlanningWorld {
                                      bool stop_on_fixed) override {
     return world_.checkMotion(arm, a, b, resolution, attached, stop_on_fixed);
   }
+  bool symmetricAboutZ(ObjectId object) const override {
+    return world_.scene().objects.at(static_cast<std::size_t>(object)).shape.type ==
+           ShapeType::Cylinder;
+  }
   std::uint64_t collisionChecks() const override { return world_.collisionChecks(); }
 
  private:

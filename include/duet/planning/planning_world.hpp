@@ -33,6 +33,10 @@ class PlanningWorld {
                                              double resolution,
                                              const collision::Attachment* attached,
                                              bool stop_on_fixed) = 0;
+  /// True when `object`'s geometry is symmetric about its frame's z axis (an upright cylinder):
+  /// attachments that differ only by a rotation about that axis then collide alike, so the
+  /// planners share their cached carry labels.
+  virtual bool symmetricAboutZ(ObjectId /*object*/) const { return false; }
   /// Configurations checked so far (monotone).
   virtual std::uint64_t collisionChecks() const = 0;
 };
