@@ -10,15 +10,26 @@ namespace duet::grasp {
 /// How grasps are generated for objects that list none (paper section V: 35 side grasps that
 /// wrap the axis, no top grasps).
 struct GraspSettings {
-  int approach_angles = 7;       ///< around a cylinder's axis
-  int heights = 5;               ///< along a cylinder's axis
+  int approach_angles = 7;          ///< around a cylinder's axis
+  int heights = 5;                  ///< along a cylinder's axis
   double pregrasp_distance = 0.08;  ///< backed off along the approach (TCP -x), m
-  double lift_height = 0.08;     ///< straight up after grasping, m
+  double lift_height = 0.08;        ///< straight up after grasping, m
+  // Extensions (compatible): generation and acceptance details.
+  double min_height_fraction = 0.25;  ///< lowest generated grasp, fraction of the object's height
+  double max_height_fraction = 0.75;  ///< highest one (above the object's bottom)
+  /// The straight joint motions pregrasp->grasp and grasp->lift must keep the TCP within this
+  /// distance (m) of the Cartesian segment and this angle (rad) of the grasp's orientation...
+  double line_tolerance = 0.01;
+  double orientation_tolerance = 0.1;
+  /// ...and move no joint more than this (rad): the three configurations share one IK branch.
+  double max_joint_step = 1.0;
+  /// Joint-space resolution (rad) of the fixed-collision checks along those two motions.
+  double motion_resolution = 0.05;
 };
 
 /// A grasp of one object by one arm, mapped to arm configurations by IK.
 struct GraspCandidate {
-  int grasp_index = -1;          ///< index into graspFrames(object)
+  int grasp_index = -1;  ///< index into graspFrames(object)
   Pose object_T_tcp = Pose::Identity();
   JointVector pregrasp, grasp, lift;  ///< same IK branch
 };
@@ -27,17 +38,34 @@ struct GraspCandidate {
 struct GraspReport {
   int grasp_index = -1;
   bool reachable = false;
-  std::string reason;            ///< "no IK", "joint limits", "hand hits the table", ...
+  /// Empty when reachable, else the furthest stage any IK branch reached failed:
+  /// "no IK", "joint limits", "hand hits the table", "fixed collision" (the grasp
+  /// configuration hits the mount, a fixed object or itself), "pre-grasp unreachable",
+  /// "lift unreachable".
+  std::string reason;
+  std::string detail;  ///< what exactly failed (extension), for messages
+  int candidates = 0;  ///< reachable IK branches of this grasp (extension)
 };
 
 /// The object's grasp frames (TCP poses in the object frame): listed in the scene, else
 /// generated from its shape.
 std::vector<Pose> graspFrames(const scene::Object& object, const GraspSettings& settings = {});
 
-/// Every reachable grasp of `object` by `arm` (all IK branches), in a deterministic order; the
-/// rejected ones are reported in `reports` when given.
+/// Every reachable grasp of `object` by `arm` (all IK branches), in a deterministic order
+/// (grasp index, then IK order). A candidate's grasp configuration has no fixed collision
+/// (the object itself ignored), its pregrasp (backed off by pregrasp_distance along TCP -x)
+/// and lift (lift_height up in the world, carrying the object) configurations are on the same
+/// IK branch, and the straight joint motions pregrasp->grasp and grasp->lift follow the
+/// Cartesian lines and have no fixed collision. Removable objects hit are not checked here:
+/// they are the planner's blocking sets. `reports` (when given) gets one entry per grasp
+/// frame, reachable or not.
 std::vector<GraspCandidate> graspCandidates(collision::CollisionWorld& world, ArmId arm,
                                             ObjectId object, const GraspSettings& settings = {},
                                             std::vector<GraspReport>* reports = nullptr);
+
+/// True when `arm` has at least one reachable grasp candidate for `object` (stops at the
+/// first one; used by scene checks and the scene generator).
+bool isGraspable(collision::CollisionWorld& world, ArmId arm, ObjectId object,
+                 const GraspSettings& settings = {});
 
 }  // namespace duet::grasp
