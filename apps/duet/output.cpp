@@ -1,5 +1,7 @@
 #include "output.hpp"
 
+#include "commands.hpp"
+
 #include <fstream>
 #include <iomanip>
 #include <iostream>

@@ -1,5 +1,7 @@
 #include "pipeline.hpp"
 
+#include <filesystem>
+
 #include "duet/execution/timing.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
@@ -15,10 +17,17 @@ std::vector<std::string> GeometricRun::objectNames() const {
   return names;
 }
 
+std::string robotReference(const scene::Scene& scene) {
+  const std::filesystem::path robot(scene.robot);
+  const bool is_path = scene.robot.find('/') != std::string::npos || robot.has_extension();
+  if (!is_path || robot.is_absolute() || scene.source.empty()) return scene.robot;
+  return (std::filesystem::path(scene.source).parent_path() / robot).string();
+}
+
 std::unique_ptr<GeometricRun> loadGeometric(scene::Scene scene) {
   auto run = std::make_unique<GeometricRun>();
   run->scene = std::move(scene);
-  run->robot = io::loadRobot(run->scene.robot, run->scene.source);
+  run->robot = io::loadRobot(robotReference(run->scene));
   io::checkSceneGeometry(run->scene, run->robot);
   run->world = std::make_unique<collision::CollisionWorld>(run->robot, run->scene);
   checkTargetsReachable(*run->world);

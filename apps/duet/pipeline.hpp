@@ -31,6 +31,10 @@ struct GeometricRun {
   std::vector<std::string> objectNames() const;
 };
 
+/// The robot a scene names, for io::loadRobot: a shipped name as is; a relative path to a
+/// description is taken relative to the scene file.
+std::string robotReference(const scene::Scene& scene);
+
 /// Loads `scene` and its robot and checks them (duet::Error on bad input). The run is heap
 /// allocated because its world refers to its scene and robot.
 std::unique_ptr<GeometricRun> loadGeometric(const std::string& scene_path);

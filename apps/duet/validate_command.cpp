@@ -5,6 +5,7 @@
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
 #include "duet/validate/validator.hpp"
+#include "pipeline.hpp"
 
 namespace duet::cli {
 namespace {
@@ -15,7 +16,7 @@ struct ValidateOptions {
 
 int runValidate(const ValidateOptions& options) {
   const scene::Scene scene = io::loadScene(options.scene);
-  const robot::RobotModel robot = io::loadRobot(scene.robot, scene.source);
+  const robot::RobotModel robot = io::loadRobot(robotReference(scene));
   const validate::ReplayPlan replay = validate::readPlanJson(options.plan);
   const validate::ValidationResult result = validate::validatePlan(robot, scene, replay);
   if (result.valid) {
