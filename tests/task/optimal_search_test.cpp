@@ -17,7 +17,7 @@ AbstractProblem randomProblem(std::mt19937_64& rng) {
   AbstractProblem p;
   const int n = objects(rng);
   const double p_block = 0.1 + 0.25 * u(rng);
-  for (int i = 0; i < n; ++i) p.objects.push_back("O" + std::to_string(i + 1));
+  for (int i = 0; i < n; ++i) p.objects.push_back(std::string("O").append(std::to_string(i + 1)));
   p.robots = {"R1", "R2"};
   const int t = targets(rng);
   for (int i = 0; i < t; ++i) p.targets.push_back(i);
@@ -188,7 +188,7 @@ TEST(OptimalSearch, StateLimitIsAnError) {
   AbstractProblem p;
   p.robots = {"R1", "R2"};
   const int n = 14;
-  for (int i = 0; i < n; ++i) p.objects.push_back("O" + std::to_string(i + 1));
+  for (int i = 0; i < n; ++i) p.objects.push_back(std::string("O").append(std::to_string(i + 1)));
   p.targets = {0};
   p.paths.resize(n);
   ObjectSet all;

@@ -50,7 +50,8 @@ TEST(ManipulationTaskGraph, LoopMakesTheArcNullAndAddsNoChildren) {
 }
 
 TEST(ManipulationTaskGraph, SharedChildIsNotALoop) {
-  ManipulationTaskGraph g({0, 1}, [](ObjectId o) { return "O" + std::to_string(o + 1); });
+  ManipulationTaskGraph g(
+      {0, 1}, [](ObjectId o) { return std::string("O").append(std::to_string(o + 1)); });
   g.expand(0, {blockedBy({2}), unreachable()});
   g.expand(1, {unreachable(), blockedBy({2})});
   EXPECT_EQ(g.node(1).state[1], RobotState::Blocked);
