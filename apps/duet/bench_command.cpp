@@ -23,8 +23,8 @@ struct BenchOptions {
   std::vector<std::string> scenes;
   std::vector<std::string> planners{"mcr", "rrtconnect"};
   int seeds = 5;
-  std::vector<int> generated;   ///< object counts of generated scenes
-  int per_size = 3;             ///< generated scenes per object count
+  std::vector<int> generated;  ///< object counts of generated scenes
+  int per_size = 3;            ///< generated scenes per object count
   std::uint64_t generator_seed = 1;
   bool csv = false, json = false;
   std::string output = "-";
@@ -167,9 +167,10 @@ int runBench(const BenchOptions& options) {
   }
 
   std::ostringstream out;
-  static const char* kColumns[] = {"experiment", "planner", "arm", "runs", "solved", "paths",
-                                   "total_time_s", "average_time_s", "collision_checks",
-                                   "removals", "steps", "makespan_s", "plan_wall_ms"};
+  static const char* kColumns[] = {"experiment",       "planner",  "arm",          "runs",
+                                   "solved",           "paths",    "total_time_s", "average_time_s",
+                                   "collision_checks", "removals", "steps",        "makespan_s",
+                                   "plan_wall_ms"};
   if (options.json) {
     out << rows.dump(2) << "\n";
   } else if (options.csv) {
@@ -183,11 +184,11 @@ int runBench(const BenchOptions& options) {
       out << "\n";
     }
   } else {
-    out << std::left << std::setw(16) << "experiment" << std::setw(12) << "planner"
-        << std::setw(5) << "arm" << std::setw(8) << "# paths" << std::setw(15)
-        << "total time (s)" << std::setw(13) << "avg time (s)" << std::setw(10) << "removals"
-        << std::setw(7) << "steps" << std::setw(14) << "makespan (s)" << std::setw(12)
-        << "coll. checks" << std::setw(14) << "plan wall (ms)" << "solved\n";
+    out << std::left << std::setw(16) << "experiment" << std::setw(12) << "planner" << std::setw(5)
+        << "arm" << std::setw(8) << "# paths" << std::setw(15) << "total time (s)" << std::setw(13)
+        << "avg time (s)" << std::setw(10) << "removals" << std::setw(7) << "steps" << std::setw(14)
+        << "makespan (s)" << std::setw(12) << "coll. checks" << std::setw(14) << "plan wall (ms)"
+        << "solved\n";
     for (const auto& row : rows) {
       out << std::left << std::setw(16) << row["experiment"].get<std::string>() << std::setw(12)
           << row["planner"].get<std::string>() << std::setw(5) << row["arm"].get<std::string>()
@@ -226,7 +227,8 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->check(CLI::IsMember({"mcr", "rrtconnect"}));
   cmd->add_option("--seeds", options->seeds, "seeds per scene and planner");
-  cmd->add_option("--generated", options->generated, "object counts of generated scenes, e.g. 5,10,20")
+  cmd->add_option("--generated", options->generated,
+                  "object counts of generated scenes, e.g. 5,10,20")
       ->delimiter(',');
   cmd->add_option("--per-size", options->per_size, "generated scenes per object count");
   cmd->add_option("--generator-seed", options->generator_seed, "seed of the first generated scene");

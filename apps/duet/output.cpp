@@ -50,7 +50,9 @@ void printPlan(std::ostream& out, const PlanReport& report) {
   const task::Plan& plan = report.plan;
   if (plan.status == task::PlanStatus::Solved) {
     out << std::left << std::setw(6) << "step" << std::setw(18) << "R1" << std::setw(18) << "R2";
-    if (report.timed) out << std::setw(12) << "start (s)" << std::setw(14) << "duration (s)" << "coordination";
+    if (report.timed)
+      out << std::setw(12) << "start (s)" << std::setw(14) << "duration (s)"
+          << "coordination";
     out << "\n";
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {
       const auto& step = plan.steps[i];
@@ -96,16 +98,18 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 void writeOutputs(const PlanReport& report, const robot::RobotModel* robot,
-                  const std::string& json_out, const std::string& dot_out,
-                  const std::string& svg_out) {
-  if (!json_out.empty()) {
-    const auto json = io::planToJson(report.plan, report.timed, report.object_names, robot);
-    writeText(json_out, json.dump(2) + "\n");
+                  const OutputOptions& options) {
+  if (!options.json_out.empty()) {
+    io::PlanJsonOptions json_options;
+    json_options.include_wall_times = options.wall_times;
+    const auto json =
+        io::planToJson(report.plan, report.timed, report.object_names, robot, json_options);
+    writeText(options.json_out, json.dump(2) + "\n");
   }
-  if (!dot_out.empty() || !svg_out.empty()) {
+  if (!options.dot_out.empty() || !options.svg_out.empty()) {
     const std::string dot = io::taskGraphToDot(report.plan, report.object_names);
-    if (!dot_out.empty()) writeText(dot_out, dot);
-    if (!svg_out.empty()) io::renderSvg(dot, svg_out);
+    if (!options.dot_out.empty()) writeText(options.dot_out, dot);
+    if (!options.svg_out.empty()) io::renderSvg(dot, options.svg_out);
   }
 }
 

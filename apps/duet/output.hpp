@@ -28,10 +28,16 @@ double secondsSince(std::chrono::steady_clock::time_point start);
 /// The plan as a table (step, R1's action, R2's action, duration) and Table I's statistics.
 void printPlan(std::ostream& out, const PlanReport& report);
 
-/// --json / --dot / --svg outputs; "-" writes the JSON to stdout.
+/// Where `duet plan` writes its files ("" = not at all; "-" = the JSON to stdout).
+struct OutputOptions {
+  std::string json_out, dot_out, svg_out;
+  /// Wall-clock statistics in the JSON; off, the JSON is the same byte for byte for the same
+  /// input and seed.
+  bool wall_times = false;
+};
+
 void writeOutputs(const PlanReport& report, const robot::RobotModel* robot,
-                  const std::string& json_out, const std::string& dot_out,
-                  const std::string& svg_out);
+                  const OutputOptions& options);
 
 /// Exit code for a plan; prints the reason of a failure on stderr.
 int finish(const task::Plan& plan);

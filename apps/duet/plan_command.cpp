@@ -22,7 +22,7 @@ struct PlanOptions {
   std::string planner = "mcr";
   std::optional<std::uint64_t> seed;
   bool optimal = false;
-  std::string json_out, dot_out, svg_out;
+  OutputOptions output;
   bool quiet = false;
 };
 
@@ -36,9 +36,9 @@ int runPlan(const PlanOptions& options) {
     const task::Plan plan = task::planTasks(oracle, io::taskProblem(problem), settings);
     const double wall = secondsSince(t0);
     PlanReport report{plan, nullptr, problem.objects, wall};
-    std::ostream& table = options.json_out == "-" ? std::cerr : std::cout;
+    std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
     if (!options.quiet) printPlan(table, report);
-    writeOutputs(report, nullptr, options.json_out, options.dot_out, options.svg_out);
+    writeOutputs(report, nullptr, options.output);
     return finish(plan);
   }
 
@@ -47,9 +47,9 @@ int runPlan(const PlanOptions& options) {
   planGeometric(run, PipelineOptions{options.planner, options.seed, options.optimal});
   PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, run.objectNames(),
                     secondsSince(t0)};
-  std::ostream& table = options.json_out == "-" ? std::cerr : std::cout;
+  std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
   if (!options.quiet) printPlan(table, report);
-  writeOutputs(report, &run.robot, options.json_out, options.dot_out, options.svg_out);
+  writeOutputs(report, &run.robot, options.output);
   return finish(run.plan);
 }
 
@@ -58,15 +58,18 @@ int runPlan(const PlanOptions& options) {
 void addPlanCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "plan", "Plan a geometric scene or an abstract problem (exit 0 solved, 1 no solution, 2 bad input)");
+      "plan",
+      "Plan a geometric scene or an abstract problem (exit 0 solved, 1 no solution, 2 bad input)");
   cmd->add_option("file", options->file, "scene or abstract problem (YAML)")->required();
   cmd->add_option("--planner", options->planner, "motion planner")
       ->check(CLI::IsMember({"mcr", "rrtconnect"}));
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
-  cmd->add_option("--json", options->json_out, "write the plan JSON (- for stdout)");
-  cmd->add_option("--dot", options->dot_out, "write the task graph as Graphviz DOT");
-  cmd->add_option("--svg", options->svg_out, "render the task graph as SVG");
+  cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");
+  cmd->add_option("--dot", options->output.dot_out, "write the task graph as Graphviz DOT");
+  cmd->add_option("--svg", options->output.svg_out, "render the task graph as SVG");
+  cmd->add_flag("--wall-times", options->output.wall_times,
+                "put wall-clock statistics in the JSON (then it differs from run to run)");
   cmd->add_flag("-q,--quiet", options->quiet, "no table on stdout");
   cmd->callback([options, &exit_code] { exit_code = runPlan(*options); });
 }
