@@ -110,7 +110,7 @@ class Parser {
       if (!key.IsScalar())
         fail(key_line, v.path, "a key name (one of " + join(allowed, 99) + ")", describe(key));
       const std::string name = key.Scalar();
-      const std::string path = v.path.empty() ? name : v.path + "." + name;
+      const std::string path = (v.path.empty() ? "" : v.path + ".") + shortText(name);
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
         fail(key_line, path, "a key of " + what + " (" + join(allowed, 99) + ")",
              "unknown key " + inQuotes(name));
@@ -330,8 +330,9 @@ class Parser {
       for (ObjectId t : s.targets) target_ids.push_back(s.objects[t].id);
       std::map<ArmId, ObjectId> arm_used;
       for (auto it = assign->node.begin(); it != assign->node.end(); ++it) {
-        const Value key{it->first, lineOf(it->first.Mark()),
-                        assign->path + "." + (it->first.IsScalar() ? it->first.Scalar() : "?")};
+        const Value key{
+            it->first, lineOf(it->first.Mark()),
+            assign->path + "." + (it->first.IsScalar() ? shortText(it->first.Scalar()) : "?")};
         const ObjectId target = resolve(key, "a target id (one of " + join(target_ids) + ")");
         if (!s.isTarget(target))
           fail(key.line, key.path, "a target id (one of " + join(target_ids) + ")",

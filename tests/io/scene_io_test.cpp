@@ -174,6 +174,15 @@ TEST(SceneErrors, UnknownKeys) {
             "'size'");
 }
 
+TEST(SceneErrors, MessagesStayOnOneLine) {
+  EXPECT_EQ(errorOf(kValid + "\"co\\nlour\": 1\n"),
+            "t.yaml:8: co\\x0alour: expected a key of a scene (name, robot, seed, objects, "
+            "fixed, targets, assign), got unknown key 'co\\x0alour'");
+  EXPECT_EQ(errorOf(kValid + "assign: {\"O\\n1\": R1}\n"),
+            "t.yaml:8: assign.O\\x0a1: expected an id (letters, digits, '_', '-', '.'), got the "
+            "string 'O\\x0a1'");
+}
+
 TEST(SceneErrors, DuplicateKeys) {
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, radius: 0.04, height: 0.15, "
                                            "xyz: [0, 0, 0]"))),
