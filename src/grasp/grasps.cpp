@@ -202,7 +202,10 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
     const collision::Attachment carried{object, frames[g].inverse()};
     Pose pre_pose = world_T_tcp * Eigen::Translation3d(-settings.pregrasp_distance, 0, 0);
     Pose lift_pose = Eigen::Translation3d(0, 0, settings.lift_height) * world_T_tcp;
-    for (const JointVector& q : sols) {
+    for (const JointVector& ik : sols) {
+      // Of the 2 pi-equivalent values of each joint, the one nearest home (planners start there).
+      const JointVector q =
+          model.home.size() == model.dof() ? nearestTo(model, ik, model.home) : ik;
       if (world.checkState(arm, q).fixed_collision) {
         const std::string hit = world.describeFixedCollision(arm, q);
         fail(hit.find("table") != std::string::npos ? kTable : kFixed, hit);

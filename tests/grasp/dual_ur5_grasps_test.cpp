@@ -108,7 +108,9 @@ TEST(DualUr5Grasps, ReportsSayWhyAndCandidatesAreDeterministic) {
   ASSERT_EQ(reports.size(), 35u);
   int table = 0, reachable = 0;
   for (const GraspReport& r : reports) {
-    if (r.grasp_index % 5 == 0) EXPECT_FALSE(r.reachable) << r.grasp_index;
+    if (r.grasp_index % 5 == 0) {
+      EXPECT_FALSE(r.reachable) << r.grasp_index;
+    }
     table += r.reason == "hand hits the table";
     reachable += r.reachable;
     EXPECT_EQ(r.reachable, r.reason.empty());

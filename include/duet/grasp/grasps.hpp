@@ -52,13 +52,14 @@ struct GraspReport {
 std::vector<Pose> graspFrames(const scene::Object& object, const GraspSettings& settings = {});
 
 /// Every reachable grasp of `object` by `arm` (all IK branches), in a deterministic order
-/// (grasp index, then IK order). A candidate's grasp configuration has no fixed collision
-/// (the object itself ignored), its pregrasp (backed off by pregrasp_distance along TCP -x)
-/// and lift (lift_height up in the world, carrying the object) configurations are on the same
-/// IK branch, and the straight joint motions pregrasp->grasp and grasp->lift follow the
-/// Cartesian lines and have no fixed collision. Removable objects hit are not checked here:
-/// they are the planner's blocking sets. `reports` (when given) gets one entry per grasp
-/// frame, reachable or not.
+/// (grasp index, then IK order). Each joint of the grasp configuration takes, of its 2 pi
+/// equivalents inside the limits, the value nearest the arm's home. A candidate's grasp
+/// configuration has no fixed collision (the object itself ignored), its pregrasp (backed off by
+/// pregrasp_distance along TCP -x) and lift (lift_height up in the world, carrying the object)
+/// configurations are on the same IK branch, and the straight joint motions pregrasp->grasp and
+/// grasp->lift follow the Cartesian lines and have no fixed collision. Removable objects hit are
+/// not checked here: they are the planner's blocking sets. `reports` (when given) gets one entry
+/// per grasp frame, reachable or not.
 std::vector<GraspCandidate> graspCandidates(collision::CollisionWorld& world, ArmId arm,
                                             ObjectId object, const GraspSettings& settings = {},
                                             std::vector<GraspReport>* reports = nullptr);
