@@ -37,7 +37,8 @@ const scene::Scene& clutter() {
                            o.shape.dims.x() + r + 0.01;
       if (!free) continue;
       scene::Object o;
-      o.id = std::string("O") + std::to_string(s.objects.size() + 1);
+      o.id = "O";
+      o.id += std::to_string(s.objects.size() + 1);
       o.shape = Shape::cylinder(r, h);
       o.pose = Pose::Identity();
       o.pose.translation() = Eigen::Vector3d(x, y, 0.5 * h);
