@@ -150,7 +150,10 @@ const char* stageReason(int stage) {
 std::optional<JointVector> branchSolution(const robot::ArmModel& arm, const Pose& pose,
                                           const JointVector& q_ref, const Pose& ref_pose,
                                           const GraspSettings& settings, std::string& why) {
-  const std::vector<JointVector> sols = robot::inverseKinematics(arm, pose);
+  // At a wrist singularity only q4 + q6 is determined: keep q6 where the reference has it.
+  robot::IkSettings ik;
+  if (q_ref.size() > 0) ik.singular_q6 = q_ref[q_ref.size() - 1];
+  const std::vector<JointVector> sols = robot::inverseKinematics(arm, pose, ik);
   if (sols.empty()) {
     why = "no IK";
     return std::nullopt;
