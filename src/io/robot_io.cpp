@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <cmath>
@@ -401,6 +402,8 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
   tree.file = urdf_path.string();
   if (!fs::is_regular_file(urdf_path, ec))
     fail(file, urdf_node, "urdf", "file '" + tree.file + "' does not exist");
+  // urdfdom logs its own errors through console_bridge; Duet reports one line of its own.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   tree.model = urdf::parseURDFFile(tree.file);
   if (!tree.model || !tree.model->getRoot())
     fail(file, urdf_node, "urdf", "'" + tree.file + "' is not a valid URDF");

@@ -2,3 +2,9 @@
 add_test(NAME cli.commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.commands PROPERTIES TIMEOUT 600)
+# Soak: a few dozen generated scenes (6 to 15 objects), both planners; every solved plan must
+# validate (scripts/soak.sh runs 1000).
+add_test(NAME cli.soak COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak.sh 24 "mcr rrtconnect" 101)
+set_tests_properties(cli.soak PROPERTIES TIMEOUT 900
+  ENVIRONMENT "DUET=$<TARGET_FILE:duet_cli>;SOAK_DIR=${PROJECT_BINARY_DIR}/soak")
+add_test(NAME cli.experiments COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiments_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
