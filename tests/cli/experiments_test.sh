@@ -1,0 +1,66 @@
+#!/bin/sh
+# The paper's experiments, end to end through the CLI.
+#  1. Each shipped scene plans (exit 0) with both planners and the plan validates (exit 0).
+#  2. The abstract problems of Fig. 1 and Experiments 1 and 2 print the paper's step tables.
+# Usage: experiments_test.sh DUET_BINARY SOURCE_DIR
+set -u
+duet=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+for scene in fig1_planar experiment1 experiment2; do
+  file=$src/data/scenes/$scene.yaml
+  for planner in mcr rrtconnect; do
+    plan=$tmp/$scene-$planner.json
+    "$duet" plan "$file" --planner "$planner" --json "$plan" -q 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -ne 0 ]; then
+      fail "$scene/$planner: duet plan exited $rc: $(cat "$tmp/err")"
+      continue
+    fi
+    "$duet" validate "$file" "$plan" >"$tmp/out" 2>&1
+    rc=$?
+    [ "$rc" -eq 0 ] || fail "$scene/$planner: duet validate exited $rc: $(cat "$tmp/out")"
+    echo "ok: $scene/$planner plans and validates"
+  done
+done
+
+# Step tables: "step R1 R2" rows, whitespace-normalised.
+steps() {
+  "$duet" plan "$src/data/problems/$1.yaml" | awk '/^[0-9]+ /{$1=$1; print}'
+}
+check_steps() {
+  got=$(steps "$1")
+  if [ "$got" != "$2" ]; then
+    fail "$1: step table"
+    printf 'expected:\n%s\ngot:\n%s\n' "$2" "$got"
+  else
+    echo "ok: $1 prints the paper's steps"
+  fi
+}
+# Fig. 1: one arm removes O4, then R1 grasps O1 and R2 grasps O2.
+fig1=$(steps fig1)
+case "$fig1" in
+  "1 remove O4 -
+2 grasp O1 grasp O2" | "1 - remove O4
+2 grasp O1 grasp O2") echo "ok: fig1 prints the paper's steps" ;;
+  *) fail "fig1: step table"; printf 'got:\n%s\n' "$fig1" ;;
+esac
+check_steps experiment1 "1 remove O7 remove O4
+2 remove O3 remove O5
+3 grasp O2 grasp O1"
+check_steps experiment2 "1 remove O6 remove O4
+2 grasp O2 grasp O1"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "all passed"
