@@ -143,14 +143,15 @@ struct McrPlanner::Impl {
 
   /// The k nearest vertices of q among the first `limit` (ties by index), excluding `self`.
   const std::vector<std::pair<double, int>>& nearest(const Roadmap& rm, const JointVector& q,
-                                                     int limit, int self) {
+                                                     int limit, int self, int k_wanted = -1) {
     knn_scratch.clear();
     for (int i = 0; i < limit; ++i) {
       if (i == self) continue;
       knn_scratch.emplace_back((rm.q[static_cast<std::size_t>(i)] - q).squaredNorm(), i);
     }
-    const auto k =
-        std::min<std::size_t>(static_cast<std::size_t>(settings.k_neighbors), knn_scratch.size());
+    const auto k = std::min<std::size_t>(
+        static_cast<std::size_t>(k_wanted > 0 ? k_wanted : settings.k_neighbors),
+        knn_scratch.size());
     std::partial_sort(knn_scratch.begin(), knn_scratch.begin() + static_cast<std::ptrdiff_t>(k),
                       knn_scratch.end());
     knn_scratch.resize(k);
@@ -268,7 +269,7 @@ struct McrPlanner::Impl {
         const auto connect = [&](const JointVector& q, int always, std::vector<Conn>& conns) {
           std::vector<Conn> old = std::move(conns);
           conns.clear();
-          auto nn = nearest(rm, q, n, -1);
+          auto nn = nearest(rm, q, n, -1, settings.k_grasp_neighbors);
           if (std::none_of(nn.begin(), nn.end(), [&](const auto& p) { return p.second == always; }))
             nn.emplace_back(0.0, always);
           for (const auto& [d, v] : nn) {
@@ -512,7 +513,11 @@ int McrPlanner::numObjects() const { return impl_->world.numObjects(); }
 std::string McrPlanner::objectName(ObjectId object) const {
   return impl_->world.objectName(object);
 }
-void McrPlanner::prepare(ArmId arm) { impl_->roadmap(arm); }
+void McrPlanner::prepare(ArmId arm) {
+  Roadmap& rm = impl_->roadmap(arm);
+  for (ObjectId o = 0; o < impl_->world.numObjects(); ++o) impl_->objectCache(arm, o, rm);
+  impl_->ensureDropHome(arm, rm);
+}
 RoadmapStats McrPlanner::roadmapStats(ArmId arm) const {
   const Roadmap& rm = impl_->roadmaps.at(static_cast<std::size_t>(arm));
   RoadmapStats s = rm.stats;

@@ -25,7 +25,7 @@ namespace {
 void seedOmplOnce(std::uint64_t seed) {
   static std::once_flag once;
   std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // strict-mode failures are expected
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed == 0 ? 1 : seed));
   });
 }

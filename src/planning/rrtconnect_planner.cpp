@@ -1,5 +1,6 @@
 #include "duet/planning/rrtconnect_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <optional>
@@ -164,13 +165,24 @@ struct RrtConnectPlanner::Impl {
   std::optional<std::vector<JointVector>> rrt(ArmId arm, const JointVector& a, const JointVector& b,
                                               const Validity& v, int iterations, std::uint64_t seed,
                                               MotionStats& stats) {
+    // An invalid start or goal would make RRT-Connect wait for a valid goal sample (OMPL sleeps
+    // between attempts): answer at once.
+    if (!v.ok(world.checkState(arm, a, v.attached)) || !v.ok(world.checkState(arm, b, v.attached)))
+      return std::nullopt;
     const int dof = world.dof(arm);
     auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
     ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
-    const JointVector lo = world.lowerLimits(arm), hi = world.upperLimits(arm);
+    // The joint limits, intersected with home +- sample_half_range (as the mcr roadmap), widened
+    // to hold the start and goal.
+    const JointVector lo = world.lowerLimits(arm), hi = world.upperLimits(arm),
+                      home = world.home(arm);
     for (int j = 0; j < dof; ++j) {
-      bounds.setLow(static_cast<unsigned>(j), lo[j]);
-      bounds.setHigh(static_cast<unsigned>(j), hi[j]);
+      const double l =
+          std::min({std::max(lo[j], home[j] - settings.sample_half_range), a[j], b[j]});
+      const double h =
+          std::max({std::min(hi[j], home[j] + settings.sample_half_range), a[j], b[j]});
+      bounds.setLow(static_cast<unsigned>(j), l);
+      bounds.setHigh(static_cast<unsigned>(j), h);
     }
     space->setBounds(bounds);
     space->setStateSamplerAllocator(
@@ -245,6 +257,9 @@ std::string RrtConnectPlanner::objectName(ObjectId object) const {
   return impl_->world.objectName(object);
 }
 MotionResult RrtConnectPlanner::query(const MotionQuery& query) { return impl_->query(query); }
+void RrtConnectPlanner::prepare(ArmId arm) {
+  for (ObjectId o = 0; o < impl_->world.numObjects(); ++o) impl_->candidatesOf(arm, o);
+}
 
 MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
   const auto t0 = Clock::now();

@@ -30,7 +30,9 @@ class DiscWorld final : public PlanningWorld {
   std::uint64_t checks = 0;
 
   int numObjects() const override { return static_cast<int>(objects.size()); }
-  std::string objectName(ObjectId o) const override { return "O" + std::to_string(o + 1); }
+  std::string objectName(ObjectId o) const override {
+    return std::string("O").append(std::to_string(o + 1));
+  }
   int dof(ArmId) const override { return 2; }
   JointVector lowerLimits(ArmId a) const override { return arms[a].lo; }
   JointVector upperLimits(ArmId a) const override { return arms[a].hi; }

@@ -42,7 +42,8 @@ class McrPlanner final : public MotionPlanner {
   std::string objectName(ObjectId object) const override;
   std::string name() const override { return "mcr"; }
 
-  /// Builds the roadmap of `arm` now (otherwise the first query of that arm does).
+  /// Per-scene preprocessing of `arm` now (otherwise queries do it as they need it): builds
+  /// the roadmap, computes every object's grasp candidates and the drop -> home path.
   void prepare(ArmId arm);
   RoadmapStats roadmapStats(ArmId arm) const;
 

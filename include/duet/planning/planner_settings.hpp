@@ -32,8 +32,11 @@ struct PlannerSettings {
 
   // --- mcr ---
   McrMode mcr_mode = McrMode::Exact;
-  int roadmap_size = 600;     ///< samples per arm valid w.r.t. fixed geometry
-  int k_neighbors = 10;       ///< k-nearest edges of each vertex
+  int roadmap_size = 600;  ///< samples per arm valid w.r.t. fixed geometry
+  int k_neighbors = 10;    ///< k-nearest edges of each vertex
+  /// Roadmap vertices each grasp's pre-grasp and lift configurations connect to (plus home,
+  /// resp. drop, always).
+  int k_grasp_neighbors = 3;
   int densify_samples = 300;  ///< samples added when a query fails to connect
   int max_densify_rounds = 2;
   /// Samples are drawn from the joint limits intersected with home +- this (rad); the grasp
@@ -41,7 +44,7 @@ struct PlannerSettings {
   double sample_half_range = 3.2;
   /// Check every roadmap edge against fixed geometry when the roadmap is built (true), or
   /// lazily when a search first needs it (false). Labels are cached either way.
-  bool eager_edges = false;
+  bool eager_edges = true;
   std::size_t max_labels = 2'000'000;  ///< exact search falls back to greedy beyond this
 
   // --- rrtconnect ---

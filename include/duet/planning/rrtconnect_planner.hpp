@@ -29,6 +29,10 @@ class RrtConnectPlanner final : public MotionPlanner {
   std::string objectName(ObjectId object) const override;
   std::string name() const override { return "rrtconnect"; }
 
+  /// Per-scene preprocessing of `arm` now (otherwise queries do it as they need it): every
+  /// object's grasp candidates.
+  void prepare(ArmId arm);
+
  private:
   struct Impl;
   std::unique_ptr<PlanningWorld> owned_;

@@ -1,0 +1,165 @@
+// Side-by-side benchmark of the two geometric planners (mcr, rrtconnect) on experiment-scale
+// scenes: two UR5 arms, 7-9 cylinders (targets O1, O2 and obstacles near them) generated with
+// io::generateScene. Every (arm, object) pair is queried once with nothing gone, as the task
+// graph does: a grasp for targets, a removal otherwise. Prints a table; options:
+//   planner_bench [--scenes N] [--seed S] [--planners mcr,rrtconnect]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/io/robot_io.hpp"
+#include "duet/io/scene_generator.hpp"
+#include "duet/planning/mcr_planner.hpp"
+#include "duet/planning/planner_factory.hpp"
+#include "duet/planning/rrtconnect_planner.hpp"
+
+namespace {
+
+using namespace duet;
+
+struct Sample {
+  double time_ms;
+  std::uint64_t checks;
+  int set_size;  // -1: unreachable
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int scenes = 10;
+  int k_grasp = planning::PlannerSettings{}.k_grasp_neighbors;
+  std::uint64_t seed0 = 1;
+  std::vector<std::string> planners{"mcr", "rrtconnect"};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--scenes") scenes = std::atoi(value.c_str());
+    if (key == "--k-grasp") k_grasp = std::atoi(value.c_str());
+    if (key == "--seed") seed0 = std::strtoull(value.c_str(), nullptr, 10);
+    if (key == "--planners") {
+      planners.clear();
+      for (std::size_t p = 0, q; p <= value.size(); p = q + 1) {
+        q = value.find(',', p);
+        if (q == std::string::npos) q = value.size();
+        planners.push_back(value.substr(p, q - p));
+      }
+    }
+  }
+  const robot::RobotModel robot = io::loadRobot("dual_ur5");
+  std::map<std::string, std::vector<Sample>> samples;
+  std::map<std::string, std::vector<double>> build_s;
+  // Per query key (scene, arm, object): set size by planner.
+  std::map<std::string, std::map<std::string, int>> by_query;
+  for (int s = 0; s < scenes; ++s) {
+    io::GeneratorSettings gs;
+    gs.num_objects = 7 + s % 3;
+    gs.seed = seed0 + static_cast<std::uint64_t>(s);
+    scene::Scene scene = io::generateScene(gs);
+    for (const auto& name : planners) {
+      collision::CollisionWorld world(robot, scene);
+      planning::PlannerSettings ps;
+      ps.kind = planning::parsePlannerKind(name);
+      ps.seed = gs.seed;
+      ps.k_grasp_neighbors = k_grasp;
+      auto planner = planning::makeMotionPlanner(ps, world);
+      // Per-scene preprocessing (mcr: roadmaps with labels, grasp candidates; rrtconnect: grasp
+      // candidates), timed apart from the queries.
+      const auto t0 = std::chrono::steady_clock::now();
+      for (ArmId arm = 0; arm < kNumArms; ++arm) {
+        if (auto* mcr = dynamic_cast<planning::McrPlanner*>(planner.get())) mcr->prepare(arm);
+        if (auto* rrt = dynamic_cast<planning::RrtConnectPlanner*>(planner.get()))
+          rrt->prepare(arm);
+      }
+      build_s[name].push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      for (ArmId arm = 0; arm < kNumArms; ++arm) {
+        for (ObjectId o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
+          planning::MotionQuery q;
+          q.arm = arm;
+          q.object = o;
+          q.kind = scene.isTarget(o) ? planning::ActionKind::Grasp : planning::ActionKind::Remove;
+          const auto r = planner->query(q);
+          const int size = r.status == planning::MotionStatus::Found
+                               ? static_cast<int>(r.blocking_set.count())
+                               : -1;
+          samples[name].push_back({r.stats.time_s * 1e3, r.stats.collision_checks, size});
+          by_query[std::to_string(s) + "/" + std::to_string(arm) + "/" + std::to_string(o)][name] =
+              size;
+        }
+      }
+    }
+    std::fprintf(stderr, "scene %d/%d done\n", s + 1, scenes);
+  }
+
+  std::printf("\n%d scenes (7-9 cylinders, generateScene seeds %llu..), %zu queries per planner\n",
+              scenes, static_cast<unsigned long long>(seed0),
+              samples.empty() ? std::size_t{0} : samples.begin()->second.size());
+  std::printf("%-11s %8s %8s %10s %10s %10s %12s %9s %9s\n", "planner", "queries", "found",
+              "median_ms", "p90_ms", "mean_ms", "checks/query", "mean|SO|", "prep_s");
+  for (const auto& name : planners) {
+    const auto& v = samples[name];
+    std::vector<double> t, sizes;
+    double checks = 0.0;
+    int found = 0;
+    for (const auto& x : v) {
+      t.push_back(x.time_ms);
+      checks += static_cast<double>(x.checks);
+      if (x.set_size >= 0) ++found, sizes.push_back(x.set_size);
+    }
+    double mean_t = 0.0, mean_size = 0.0;
+    for (double x : t) mean_t += x / static_cast<double>(t.size());
+    for (double x : sizes) mean_size += x / static_cast<double>(sizes.size());
+    double build = 0.0;
+    for (double b : build_s[name]) build += b / static_cast<double>(build_s[name].size());
+    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %9.2f %9.3f\n", name.c_str(), v.size(),
+                found, percentile(t, 0.5), percentile(t, 0.9), mean_t,
+                checks / static_cast<double>(v.size()), mean_size, build);
+  }
+  if (samples.count("mcr") && samples.count("rrtconnect")) {
+    int both = 0, mcr_le = 0, mcr_smaller = 0, only_mcr = 0, only_rrt = 0;
+    for (const auto& [key, m] : by_query) {
+      const int a = m.at("mcr"), b = m.at("rrtconnect");
+      if (a >= 0 && b >= 0) {
+        ++both;
+        if (a <= b) ++mcr_le;
+        if (a < b) ++mcr_smaller;
+      } else if (a >= 0) {
+        ++only_mcr;
+      } else if (b >= 0) {
+        ++only_rrt;
+      }
+    }
+    std::printf(
+        "\nqueries found by both: %d; mcr set <= rrtconnect set: %d (%.1f%%), strictly "
+        "smaller: %d; found only by mcr: %d, only by rrtconnect: %d\n",
+        both, mcr_le, both ? 100.0 * mcr_le / both : 0.0, mcr_smaller, only_mcr, only_rrt);
+    const double ratio = percentile(
+                             [&] {
+                               std::vector<double> t;
+                               for (const auto& x : samples["rrtconnect"]) t.push_back(x.time_ms);
+                               return t;
+                             }(),
+                             0.5) /
+                         std::max(1e-9, percentile(
+                                            [&] {
+                                              std::vector<double> t;
+                                              for (const auto& x : samples["mcr"])
+                                                t.push_back(x.time_ms);
+                                              return t;
+                                            }(),
+                                            0.5));
+    std::printf("median query time rrtconnect / mcr: %.1fx\n", ratio);
+  }
+  return 0;
+}

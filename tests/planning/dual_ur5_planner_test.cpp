@@ -1,0 +1,248 @@
+// Both geometric planners on constructed dual_ur5 scenes with known answers; every returned path
+// is re-checked with CollisionWorld::checkMotion at a finer resolution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "duet/collision/collision_world.hpp"
+#include "duet/grasp/grasps.hpp"
+#include "duet/io/robot_io.hpp"
+#include "duet/planning/planner_factory.hpp"
+
+namespace duet::planning {
+namespace {
+
+const robot::RobotModel& dualUr5() {
+  static const robot::RobotModel robot = io::loadRobot("dual_ur5");
+  return robot;
+}
+
+/// "O" + n without operator+ on strings (GCC 12 -Wrestrict false positive, PR105651).
+std::string name(const char* prefix, int n) {
+  return std::string(prefix).append(std::to_string(n));
+}
+
+scene::Object cylinder(const std::string& id, double x, double y, double r, double h) {
+  scene::Object o;
+  o.id = id;
+  o.shape = Shape::cylinder(r, h);
+  o.pose = Pose::Identity();
+  o.pose.translation() = Eigen::Vector3d(x, y, 0.5 * h);
+  return o;
+}
+
+/// Target O1 (r 3 cm, h 15 cm) at (x, y) inside a ring (radius `ring`) of 60 cm fixed posts
+/// whose one gap (half-angle `gap_half`) faces direction `gap` (rad, world frame); the gap
+/// holds removable plugs O2, ... (r `plug_r`, h `plug_h`) on the ring at angles gap + offset.
+scene::Scene pluggedRing(double x, double y, double ring, double gap, double gap_half,
+                         std::vector<double> offsets, double plug_r = 0.06, double plug_h = 0.3) {
+  scene::Scene s;
+  s.robot = "dual_ur5";
+  s.objects.push_back(cylinder("O1", x, y, 0.03, 0.15));
+  int id = 2;
+  for (double d : offsets)
+    s.objects.push_back(cylinder(name("O", id++), x + ring * std::cos(gap + d),
+                                 y + ring * std::sin(gap + d), plug_r, plug_h));
+  const int n = static_cast<int>(std::ceil(2 * M_PI * ring / 0.035));
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    if (std::abs(std::remainder(a - gap, 2 * M_PI)) < gap_half) continue;
+    s.fixed.push_back(
+        cylinder(name("post", i), x + ring * std::cos(a), y + ring * std::sin(a), 0.02, 0.6));
+  }
+  s.targets = {0};
+  return s;
+}
+
+PlannerSettings settingsFor(PlannerKind kind) {
+  PlannerSettings s;
+  s.kind = kind;
+  s.seed = 3;
+  return s;
+}
+
+/// Re-checks every segment at resolution 0.01 with its attachment: no fixed collision, hits only
+/// inside blocking_set (plus gone and the object itself).
+void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const MotionQuery& q,
+                                   const MotionResult& r) {
+  ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
+  ASSERT_TRUE(r.path);
+  const ActionPath& p = *r.path;
+  const robot::ArmModel& arm = world.robot().arms[static_cast<std::size_t>(q.arm)];
+  EXPECT_TRUE(p.waypoints.front().isApprox(arm.home));
+  if (q.kind == ActionKind::Remove) {
+    EXPECT_TRUE(p.waypoints.back().isApprox(arm.home));
+    EXPECT_TRUE(p.waypoints.at(p.release_index).isApprox(arm.drop));
+  }
+  EXPECT_FALSE(r.blocking_set.test(static_cast<std::size_t>(q.object)));
+  ObjectSet allowed = r.blocking_set | q.gone;
+  allowed.set(static_cast<std::size_t>(q.object));
+  const collision::Attachment att{q.object, p.tcp_T_object};
+  for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
+    const auto c = world.checkMotion(q.arm, p.waypoints[i], p.waypoints[i + 1], 0.01,
+                                     p.carriedOn(i) ? &att : nullptr, false);
+    EXPECT_FALSE(c.fixed_collision)
+        << "segment " << i << ": " << world.describeFixedCollision(q.arm, p.waypoints[i + 1]);
+    EXPECT_TRUE(isSubset(c.hits, allowed)) << "segment " << i << " hits " << c.hits.to_string();
+  }
+}
+
+std::string serialize(const MotionResult& r) {
+  std::ostringstream out;
+  out << static_cast<int>(r.status) << ' ' << r.blocking_set.to_string() << '\n';
+  if (!r.path) return out.str();
+  out << r.path->grasp_index << ' ' << r.path->release_index << '\n';
+  for (const auto& q : r.path->waypoints) {
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      std::uint64_t bits;
+      const double v = q[j];
+      std::memcpy(&bits, &v, sizeof bits);
+      out << std::hex << bits << ' ';
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+ObjectSet setOf(std::initializer_list<int> ids) {
+  ObjectSet s;
+  for (int i : ids) s.set(static_cast<std::size_t>(i));
+  return s;
+}
+
+class DualUr5Planners : public ::testing::TestWithParam<PlannerKind> {};
+
+TEST_P(DualUr5Planners, TargetBehindExactlyOneObstacle) {
+  const scene::Scene scene = pluggedRing(0.6, 0.3, 0.25, M_PI, 0.75, {0.0});
+  collision::CollisionWorld world(dualUr5(), scene);
+  auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+  MotionQuery q{0, 0, ActionKind::Grasp, {}};
+  const auto r = planner->query(q);
+  ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
+  EXPECT_EQ(r.blocking_set, setOf({1}));
+  expectPathRespectsBlockingSet(world, q, r);
+  q.gone = setOf({1});
+  const auto free = planner->query(q);
+  ASSERT_EQ(free.status, MotionStatus::Found) << free.reason;
+  EXPECT_TRUE(free.blocking_set.none()) << free.blocking_set.to_string();
+  expectPathRespectsBlockingSet(world, q, free);
+  // Removing the target (carried out through the gap) needs the plug gone too.
+  const MotionQuery remove{0, 0, ActionKind::Remove, {}};
+  const auto rr = planner->query(remove);
+  ASSERT_EQ(rr.status, MotionStatus::Found) << rr.reason;
+  EXPECT_EQ(rr.blocking_set, setOf({1}));
+  expectPathRespectsBlockingSet(world, remove, rr);
+}
+
+TEST_P(DualUr5Planners, TargetBehindTwoObstaclesThatMustBothGo) {
+  const scene::Scene scene = pluggedRing(0.6, 0.3, 0.28, M_PI, 0.75, {-0.22, 0.22});
+  collision::CollisionWorld world(dualUr5(), scene);
+  auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+  MotionQuery q{0, 0, ActionKind::Grasp, {}};
+  const auto r = planner->query(q);
+  ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
+  EXPECT_EQ(r.blocking_set, setOf({1, 2}));
+  expectPathRespectsBlockingSet(world, q, r);
+  q.gone = setOf({1, 2});
+  const auto free = planner->query(q);
+  ASSERT_EQ(free.status, MotionStatus::Found) << free.reason;
+  EXPECT_TRUE(free.blocking_set.none()) << free.blocking_set.to_string();
+}
+
+/// The ring's gap faces R2's side (-y) and holds a plug: R1 cannot reach the target at all
+/// (no grasp candidate), R2 must remove the plug.
+TEST_P(DualUr5Planners, RingWithAGapOnlyR2CanUse) {
+  const scene::Scene scene = pluggedRing(0.6, 0.3, 0.25, -M_PI / 2, 0.75, {0.0}, 0.07, 0.4);
+  collision::CollisionWorld world(dualUr5(), scene);
+  auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}});
+  EXPECT_EQ(r1.status, MotionStatus::Unreachable);
+  MotionQuery q2{1, 0, ActionKind::Grasp, {}};
+  const auto r2 = planner->query(q2);
+  ASSERT_EQ(r2.status, MotionStatus::Found) << r2.reason;
+  EXPECT_EQ(r2.blocking_set, setOf({1}));
+  expectPathRespectsBlockingSet(world, q2, r2);
+  q2.gone = setOf({1});
+  const auto free = planner->query(q2);
+  ASSERT_EQ(free.status, MotionStatus::Found);
+  EXPECT_TRUE(free.blocking_set.none()) << free.blocking_set.to_string();
+  expectPathRespectsBlockingSet(world, q2, free);
+}
+
+/// O1 ringed by removable cylinders O2..O9 with one gap.
+scene::Scene ringWithGap() {
+  scene::Scene s;
+  s.robot = "dual_ur5";
+  const double x = 0.6, y = 0.0;
+  s.objects.push_back(cylinder("O1", x, y, 0.03, 0.15));
+  int id = 2;
+  for (int i = 1; i < 9; ++i) {
+    const double a = 2 * M_PI * i / 9 - M_PI / 2;
+    s.objects.push_back(
+        cylinder(name("O", id++), x + 0.16 * std::cos(a), y + 0.16 * std::sin(a), 0.035, 0.15));
+  }
+  s.targets = {0};
+  return s;
+}
+
+TEST_P(DualUr5Planners, TargetReachableOnlyByR2) {
+  // Far on R2's side (-y) and near the table's front edge: R1 has no grasp candidate.
+  scene::Scene scene;
+  scene.robot = "dual_ur5";
+  scene.objects.push_back(cylinder("O1", 0.35, -0.75, 0.03, 0.15));
+  scene.targets = {0};
+  collision::CollisionWorld world(dualUr5(), scene);
+  ASSERT_TRUE(grasp::graspCandidates(world, 0, 0).empty());
+  ASSERT_FALSE(grasp::graspCandidates(world, 1, 0).empty());
+  auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}});
+  EXPECT_EQ(r1.status, MotionStatus::Unreachable);
+  EXPECT_EQ(r1.reason, "no reachable grasp");
+  const MotionQuery q2{1, 0, ActionKind::Remove, {}};
+  const auto r2 = planner->query(q2);
+  ASSERT_EQ(r2.status, MotionStatus::Found) << r2.reason;
+  EXPECT_TRUE(r2.blocking_set.none());
+  expectPathRespectsBlockingSet(world, q2, r2);
+}
+
+TEST_P(DualUr5Planners, SameSceneSameSeedSameAnswersByteForByte) {
+  const scene::Scene scene = ringWithGap();
+  std::string first;
+  for (int run = 0; run < 2; ++run) {
+    collision::CollisionWorld world(dualUr5(), scene);
+    auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+    std::string all;
+    for (ArmId arm = 0; arm < kNumArms; ++arm)
+      for (ObjectId o : {0, 1, 4})
+        all += serialize(
+            planner->query({arm, o, o == 0 ? ActionKind::Grasp : ActionKind::Remove, {}}));
+    if (run == 0)
+      first = all;
+    else
+      EXPECT_EQ(all, first);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothPlanners, DualUr5Planners,
+                         ::testing::Values(PlannerKind::Mcr, PlannerKind::RrtConnect),
+                         [](const auto& info) { return toString(info.param); });
+
+TEST(DualUr5Mcr, NeverLargerThanRrtConnectOnTheRing) {
+  const scene::Scene scene = ringWithGap();
+  collision::CollisionWorld w1(dualUr5(), scene), w2(dualUr5(), scene);
+  auto mcr = makeMotionPlanner(settingsFor(PlannerKind::Mcr), w1);
+  auto rrt = makeMotionPlanner(settingsFor(PlannerKind::RrtConnect), w2);
+  for (ArmId arm = 0; arm < kNumArms; ++arm) {
+    const MotionQuery q{arm, 0, ActionKind::Grasp, {}};
+    const auto a = mcr->query(q), b = rrt->query(q);
+    ASSERT_EQ(a.status, MotionStatus::Found);
+    if (b.status == MotionStatus::Found) {
+      EXPECT_LE(a.blocking_set.count(), b.blocking_set.count());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace duet::planning
