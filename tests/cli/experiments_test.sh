@@ -27,8 +27,11 @@ for scene in fig1_planar experiment1 experiment2; do
     fi
     "$duet" validate "$file" "$plan" >"$tmp/out" 2>&1
     rc=$?
-    [ "$rc" -eq 0 ] || fail "$scene/$planner: duet validate exited $rc: $(cat "$tmp/out")"
-    echo "ok: $scene/$planner plans and validates"
+    if [ "$rc" -eq 0 ]; then
+      echo "ok: $scene/$planner plans and validates"
+    else
+      fail "$scene/$planner: duet validate exited $rc: $(cat "$tmp/out")"
+    fi
   done
 done
 
