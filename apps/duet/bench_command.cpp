@@ -157,9 +157,14 @@ int runBench(const BenchOptions& options) {
         row["collision_checks"] = medianOf(samples, [arm](const Sample& s) {
           return static_cast<double>(s.arms[arm].collision_checks);
         });
-        row["removals"] = medianOf(samples, [](const Sample& s) { return 1.0 * s.removals; });
-        row["steps"] = medianOf(samples, [](const Sample& s) { return 1.0 * s.steps; });
-        row["makespan_s"] = medianOf(samples, [](const Sample& s) { return s.makespan; });
+        // Plan size and makespan over the solved runs only (an unsolved run has no plan).
+        std::vector<Sample> solved_samples;
+        for (const auto& s : samples)
+          if (s.solved) solved_samples.push_back(s);
+        row["removals"] =
+            medianOf(solved_samples, [](const Sample& s) { return 1.0 * s.removals; });
+        row["steps"] = medianOf(solved_samples, [](const Sample& s) { return 1.0 * s.steps; });
+        row["makespan_s"] = medianOf(solved_samples, [](const Sample& s) { return s.makespan; });
         row["plan_wall_ms"] = medianOf(samples, [](const Sample& s) { return s.wall_s * 1e3; });
         rows.push_back(row);
       }
@@ -187,7 +192,7 @@ int runBench(const BenchOptions& options) {
     out << std::left << std::setw(16) << "experiment" << std::setw(12) << "planner" << std::setw(5)
         << "arm" << std::setw(8) << "# paths" << std::setw(15) << "total time (s)" << std::setw(13)
         << "avg time (s)" << std::setw(10) << "removals" << std::setw(7) << "steps" << std::setw(14)
-        << "makespan (s)" << std::setw(12) << "coll. checks" << std::setw(14) << "plan wall (ms)"
+        << "makespan (s)" << std::setw(14) << "coll. checks" << std::setw(16) << "plan wall (ms)"
         << "solved\n";
     for (const auto& row : rows) {
       out << std::left << std::setw(16) << row["experiment"].get<std::string>() << std::setw(12)
@@ -195,8 +200,8 @@ int runBench(const BenchOptions& options) {
           << std::setw(8) << fixed(row["paths"], 1) << std::setw(15)
           << fixed(row["total_time_s"], 6) << std::setw(13) << fixed(row["average_time_s"], 6)
           << std::setw(10) << fixed(row["removals"], 1) << std::setw(7) << fixed(row["steps"], 1)
-          << std::setw(14) << fixed(row["makespan_s"], 2) << std::setw(12)
-          << fixed(row["collision_checks"], 0) << std::setw(14) << fixed(row["plan_wall_ms"], 2)
+          << std::setw(14) << fixed(row["makespan_s"], 2) << std::setw(14)
+          << fixed(row["collision_checks"], 0) << std::setw(16) << fixed(row["plan_wall_ms"], 2)
           << row["solved"].get<int>() << "/" << row["runs"].get<int>() << "\n";
     }
     out << "(medians over " << options.seeds << " seed(s) per scene; paths and times per arm)\n";
