@@ -40,12 +40,14 @@ double percentile(std::vector<double> v, double p) {
 int main(int argc, char** argv) {
   int scenes = 10;
   int k_grasp = planning::PlannerSettings{}.k_grasp_neighbors;
+  bool shortcut = true;
   std::uint64_t seed0 = 1;
   std::vector<std::string> planners{"mcr", "rrtconnect"};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--scenes") scenes = std::atoi(value.c_str());
     if (key == "--k-grasp") k_grasp = std::atoi(value.c_str());
+    if (key == "--shortcut") shortcut = value != "0";
     if (key == "--seed") seed0 = std::strtoull(value.c_str(), nullptr, 10);
     if (key == "--planners") {
       planners.clear();
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
       ps.kind = planning::parsePlannerKind(name);
       ps.seed = gs.seed;
       ps.k_grasp_neighbors = k_grasp;
+      if (name == "mcr") ps.shortcut = shortcut;
       auto planner = planning::makeMotionPlanner(ps, world);
       // Per-scene preprocessing (mcr: roadmaps with labels, grasp candidates; rrtconnect: grasp
       // candidates), timed apart from the queries.
@@ -105,16 +108,17 @@ int main(int argc, char** argv) {
   std::printf("\n%d scenes (7-9 cylinders, generateScene seeds %llu..), %zu queries per planner\n",
               scenes, static_cast<unsigned long long>(seed0),
               samples.empty() ? std::size_t{0} : samples.begin()->second.size());
-  std::printf("%-11s %8s %8s %10s %10s %10s %12s %9s %9s\n", "planner", "queries", "found",
-              "median_ms", "p90_ms", "mean_ms", "checks/query", "mean|SO|", "prep_s");
+  std::printf("%-11s %8s %8s %10s %10s %10s %12s %10s %9s %9s\n", "planner", "queries", "found",
+              "median_ms", "p90_ms", "mean_ms", "checks/query", "med_checks", "mean|SO|", "prep_s");
   for (const auto& name : planners) {
     const auto& v = samples[name];
-    std::vector<double> t, sizes;
+    std::vector<double> t, sizes, checks_v;
     double checks = 0.0;
     int found = 0;
     for (const auto& x : v) {
       t.push_back(x.time_ms);
       checks += static_cast<double>(x.checks);
+      checks_v.push_back(static_cast<double>(x.checks));
       if (x.set_size >= 0) ++found, sizes.push_back(x.set_size);
     }
     double mean_t = 0.0, mean_size = 0.0;
@@ -122,9 +126,10 @@ int main(int argc, char** argv) {
     for (double x : sizes) mean_size += x / static_cast<double>(sizes.size());
     double build = 0.0;
     for (double b : build_s[name]) build += b / static_cast<double>(build_s[name].size());
-    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %9.2f %9.3f\n", name.c_str(), v.size(),
-                found, percentile(t, 0.5), percentile(t, 0.9), mean_t,
-                checks / static_cast<double>(v.size()), mean_size, build);
+    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %10.0f %9.2f %9.3f\n", name.c_str(),
+                v.size(), found, percentile(t, 0.5), percentile(t, 0.9), mean_t,
+                checks / static_cast<double>(v.size()), percentile(checks_v, 0.5), mean_size,
+                build);
   }
   if (samples.count("mcr") && samples.count("rrtconnect")) {
     int both = 0, mcr_le = 0, mcr_smaller = 0, only_mcr = 0, only_rrt = 0;

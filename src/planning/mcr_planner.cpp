@@ -311,7 +311,7 @@ struct McrPlanner::Impl {
         roadmapEdges(v, [&](int e, int other, const ObjectSet* label) {
           f(pack(type, 0, static_cast<std::uint64_t>(other)),
             rm.edges[static_cast<std::size_t>(e)].len, pack(kRm, 0, static_cast<std::uint64_t>(e)),
-            label);
+            label, nullptr);
         });
         if (type == kA && oc) {
           for (const auto& [cand, i] : oc->pre_at_vertex[static_cast<std::size_t>(v)]) {
@@ -320,7 +320,7 @@ struct McrPlanner::Impl {
             if (conn.state == kInvalid) continue;
             f(pack(kPre, static_cast<std::uint64_t>(cand), 0), conn.len,
               pack(kPreConn, static_cast<std::uint64_t>(cand), static_cast<std::uint64_t>(i)),
-              conn.state == kValid ? &conn.label : nullptr);
+              conn.state == kValid ? &conn.label : nullptr, nullptr);
           }
         }
         return;
@@ -331,12 +331,12 @@ struct McrPlanner::Impl {
         case kPre:
           if (cc.approach_state != kInvalid)
             f(pack(kGr, uc, 0), cc.approach_len, pack(kApproach, uc, 0),
-              cc.approach_state == kValid ? &cc.approach_label : nullptr);
+              cc.approach_state == kValid ? &cc.approach_label : nullptr, nullptr);
           return;
         case kGr:
           if (cc.lift_state != kInvalid)
             f(pack(kLift, uc, 0), cc.lift_len, pack(kLiftEdge, uc, 0),
-              cc.lift_state == kValid ? &cc.lift_label : nullptr);
+              cc.lift_state == kValid ? &cc.lift_label : nullptr, nullptr);
           return;
         case kLift:
           if (kind != ActionKind::Remove) return;
@@ -344,7 +344,7 @@ struct McrPlanner::Impl {
             const Conn& conn = cc.lift_conns[i];
             if (conn.state == kInvalid) continue;
             f(pack(kB, uc, static_cast<std::uint64_t>(conn.v)), conn.len, pack(kLiftConn, uc, i),
-              conn.state == kValid ? &conn.label : nullptr);
+              conn.state == kValid ? &conn.label : nullptr, nullptr);
           }
           return;
         case kB: {
@@ -357,14 +357,15 @@ struct McrPlanner::Impl {
             if (it != carry.end() && it->second.first == kInvalid) continue;
             f(pack(kB, uc, static_cast<std::uint64_t>(other)), ed.len,
               pack(kCarry, uc, static_cast<std::uint64_t>(e)),
-              it != carry.end() ? &it->second.second : nullptr);
+              it != carry.end() ? &it->second.second : nullptr,
+              ed.state == kValid ? &ed.label : nullptr);  // carrying hits what the arm hits
           }
           if (v == 1) {
             static const ObjectSet kEmpty;
             if (rm.dh_free)
-              f(pack(kGoal, 0, 0), rm.dh_len, pack(kKnown, 0, 0), &kEmpty);
+              f(pack(kGoal, 0, 0), rm.dh_len, pack(kKnown, 0, 0), &kEmpty, nullptr);
             else
-              f(pack(kC, 0, 1), 0.0, pack(kKnown, 0, 0), &kEmpty);
+              f(pack(kC, 0, 1), 0.0, pack(kKnown, 0, 0), &kEmpty, nullptr);
           }
           return;
         }

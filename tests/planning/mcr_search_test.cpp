@@ -31,7 +31,7 @@ struct ExplicitGraph {
       if (ed.evaluated && !ed.valid) continue;
       const int v = ed.u == static_cast<int>(u) ? ed.v : ed.u;
       f(static_cast<std::uint64_t>(v), ed.length, static_cast<std::uint64_t>(e),
-        (!lazy || ed.evaluated) && ed.valid ? &ed.label : nullptr);
+        (!lazy || ed.evaluated) && ed.valid ? &ed.label : nullptr, nullptr);
     }
   }
   bool evaluateEdge(std::uint64_t token, ObjectSet& label) {

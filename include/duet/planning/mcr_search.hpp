@@ -36,8 +36,10 @@ struct McrSearchResult {
 ///
 /// The Graph provides:
 ///   template <class F> void forEachEdge(std::uint64_t u, F&& f);
-///       calls f(std::uint64_t v, double length, std::uint64_t token, const ObjectSet* label),
-///       label null when not evaluated yet; edges known to be invalid are not reported.
+///       calls f(std::uint64_t v, double length, std::uint64_t token, const ObjectSet* label,
+///       const ObjectSet* bound): label null when not evaluated yet, bound (may be null) a
+///       subset of the label known without evaluating it; edges known to be invalid are not
+///       reported.
 ///   bool evaluateEdge(std::uint64_t token, ObjectSet& label);  // false: edge invalid
 ///   bool isGoal(std::uint64_t node) const;
 ///   double heuristic(std::uint64_t node) const;  // consistent lower bound on remaining length
@@ -180,16 +182,17 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
     const std::uint64_t u = l->node;
     const ObjectSet ucover = l->cover;
     const double ug = l->g;
-    graph.forEachEdge(
-        u, [&](std::uint64_t v, double length, std::uint64_t token, const ObjectSet* label) {
-          const ObjectSet cover = label ? (ucover | (*label & keep)) : ucover;
-          const double g = ug + length;
-          if (dominated(v, cover, g, mode)) return;
-          const auto nid = static_cast<std::int32_t>(labels_.size());
-          labels_.push_back({v, cover, g, id, LabelState::Pending, token});
-          if (label) insert(nid, mode);
-          push(nid);
-        });
+    graph.forEachEdge(u, [&](std::uint64_t v, double length, std::uint64_t token,
+                             const ObjectSet* label, const ObjectSet* bound) {
+      const ObjectSet* known = label ? label : bound;
+      const ObjectSet cover = known ? (ucover | (*known & keep)) : ucover;
+      const double g = ug + length;
+      if (dominated(v, cover, g, mode)) return;
+      const auto nid = static_cast<std::int32_t>(labels_.size());
+      labels_.push_back({v, cover, g, id, LabelState::Pending, token});
+      if (label) insert(nid, mode);
+      push(nid);
+    });
   }
   result.labels = labels_.size();
   return result;
