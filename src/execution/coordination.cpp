@@ -72,9 +72,23 @@ void checkTimes(const std::vector<double>& t, const char* which) {
 
 CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<double>& t2,
                               const CellCollision& collides, const CoordinationSettings& settings) {
+  return coordinate(t1, t2, {}, {}, collides, settings);
+}
+
+CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<double>& t2,
+                              const std::vector<bool>& rest1, const std::vector<bool>& rest2,
+                              const CellCollision& collides, const CoordinationSettings& settings) {
   checkTimes(t1, "arm 1");
   checkTimes(t2, "arm 2");
   const std::size_t n1 = t1.size(), n2 = t2.size();
+  DUET_THROW_UNLESS(rest1.empty() || rest1.size() == n1,
+                    "coordinate: rest samples of arm 1 do not match its samples");
+  DUET_THROW_UNLESS(rest2.empty() || rest2.size() == n2,
+                    "coordinate: rest samples of arm 2 do not match its samples");
+  // May arm 1 (resp. 2) stay at sample i while the other advances? Start and end always.
+  auto canWait = [](const std::vector<bool>& rest, std::size_t i, std::size_t n) {
+    return rest.empty() || i == 0 || i + 1 == n || rest[i];
+  };
   CellCache cache(n1, n2, collides, settings.margin_cells, settings.max_checks);
   CoordinationResult result;
   auto finish = [&]() {
@@ -111,6 +125,8 @@ CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<d
     for (const auto& mv : moves) {
       const std::size_t a = i + mv[0], b = j + mv[1];
       if (a >= n1 || b >= n2) continue;
+      if (!mv[0] && !canWait(rest1, i, n1)) continue;  // arm 1 would stop mid-segment
+      if (!mv[1] && !canWait(rest2, j, n2)) continue;  // arm 2 would stop mid-segment
       const std::size_t nidx = a * n2 + b;
       if (closed[nidx]) continue;
       const double d1 = mv[0] ? t1[a] - t1[i] : 0.0;

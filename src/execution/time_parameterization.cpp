@@ -58,6 +58,18 @@ SegmentProfile trapezoidalProfile(const JointVector& from, const JointVector& to
   return p;
 }
 
+SegmentProfile stretchProfile(const SegmentProfile& p, double duration) {
+  DUET_THROW_UNLESS(p.duration > 0.0 && duration >= p.duration * (1 - 1e-12),
+                    "stretchProfile: target duration shorter than the profile");
+  const double k = duration / p.duration;
+  SegmentProfile out;
+  out.duration = duration;
+  out.accel_time = p.accel_time * k;
+  out.peak_rate = p.peak_rate / k;
+  out.acceleration = p.acceleration / (k * k);
+  return out;
+}
+
 void effectiveLimits(const robot::ArmModel& arm, const ExecutionSettings& settings,
                      std::vector<double>& max_velocity, std::vector<double>& max_acceleration) {
   const std::size_t n = arm.joints.size();
@@ -111,25 +123,30 @@ ActionTiming timeActionPath(const planning::ActionPath& path, const robot::ArmMo
   out.q.push_back(w[0]);
   out.waypoint_t.push_back(0.0);
   out.waypoint_sample.push_back(0);
-  double t0 = 0.0;
+  // Every sample lies on the uniform grid t = m * h of the action's own clock: each segment's
+  // duration is rounded up to a whole number of periods and its profile stretched in time to
+  // fit (slower, so still within both limits). Then both arms of a step share one grid and
+  // every move of the coordination diagram runs each moving arm exactly on its own profile.
+  const double h = settings.sample_period;
+  std::size_t m_total = 0;
   for (std::size_t k = 0; k + 1 < w.size(); ++k) {
     const SegmentProfile p = trapezoidalProfile(w[k], w[k + 1], vmax, amax);
     if (p.duration > 0.0) {
-      const auto n = static_cast<std::size_t>(
-          std::max(1.0, std::ceil(p.duration / settings.sample_period - 1e-9)));
+      const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(p.duration / h - 1e-9)));
+      const SegmentProfile ps = stretchProfile(p, static_cast<double>(n) * h);
       for (std::size_t m = 1; m <= n; ++m) {
-        const double tau = p.duration * static_cast<double>(m) / static_cast<double>(n);
-        out.t.push_back(m == n ? t0 + p.duration : t0 + tau);
+        out.t.push_back(static_cast<double>(m_total + m) * h);
         if (m == n)
           out.q.push_back(w[k + 1]);
         else
-          out.q.push_back(w[k] + p.s(tau) * (w[k + 1] - w[k]));
+          out.q.push_back(w[k] + ps.s(static_cast<double>(m) * h) * (w[k + 1] - w[k]));
       }
-      t0 += p.duration;
+      m_total += n;
     }
-    out.waypoint_t.push_back(t0);
+    out.waypoint_t.push_back(static_cast<double>(m_total) * h);
     out.waypoint_sample.push_back(out.t.size() - 1);
   }
+  const double t0 = static_cast<double>(m_total) * h;
   out.duration = t0;
   out.grasp_t = out.waypoint_t[path.grasp_index];
   if (path.release_index < w.size()) out.release_t = out.waypoint_t[path.release_index];

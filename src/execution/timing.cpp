@@ -150,12 +150,15 @@ TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
         schedules[1] = ownSchedule(B.timing);
         ts.duration = std::max(A.timing.duration, B.timing.duration);
       } else {
-        CoordinationResult r = coordinate(A.timing.t, B.timing.t, collides, cs);
+        // Both timings lie on the same grid (t = i * sample_period), so every diagram move
+        // runs each moving arm on its own profile; waits only at rest samples (waypoints).
+        const std::vector<bool> rest1 = A.timing.restSamples(), rest2 = B.timing.restSamples();
+        CoordinationResult r = coordinate(A.timing.t, B.timing.t, rest1, rest2, collides, cs);
         std::string margin_note;
         if (!r.found && cs.margin_cells > 0) {
           CoordinationSettings bare = cs;
           bare.margin_cells = 0;
-          r = coordinate(A.timing.t, B.timing.t, collides, bare);
+          r = coordinate(A.timing.t, B.timing.t, rest1, rest2, collides, bare);
           if (r.found) margin_note = " (without the safety margin)";
         }
         if (r.found) {

@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <random>
+
+#include "duet/core/error.hpp"
 
 namespace duet::execution {
 namespace {
@@ -35,9 +38,16 @@ double moveCost(const std::vector<double>& t1, const std::vector<double>& t2, in
   return std::max(t1[a] - t1[i], t2[b] - t2[j]);
 }
 
+using Rest = std::vector<bool>;  // empty: every sample is a rest sample
+
+/// May an arm stay at sample i (of n) while the other advances? (The rule, restated.)
+bool mayWait(const Rest& rest, int i, int n) {
+  return rest.empty() || i == 0 || i == n - 1 || rest[static_cast<std::size_t>(i)];
+}
+
 /// Every monotone path, enumerated recursively: the brute-force optimum (inf if none).
 double enumerateAll(const Grid& g, const std::vector<double>& t1, const std::vector<double>& t2,
-                    int i, int j) {
+                    int i, int j, const Rest& rest1 = {}, const Rest& rest2 = {}) {
   const int n1 = static_cast<int>(g.size()), n2 = static_cast<int>(g[0].size());
   if (g[i][j]) return std::numeric_limits<double>::infinity();
   if (i == n1 - 1 && j == n2 - 1) return 0.0;
@@ -46,14 +56,18 @@ double enumerateAll(const Grid& g, const std::vector<double>& t1, const std::vec
   for (const auto& mv : moves) {
     const int a = i + mv[0], b = j + mv[1];
     if (a >= n1 || b >= n2) continue;
-    best = std::min(best, moveCost(t1, t2, i, j, a, b) + enumerateAll(g, t1, t2, a, b));
+    if (!mv[0] && !mayWait(rest1, i, n1)) continue;
+    if (!mv[1] && !mayWait(rest2, j, n2)) continue;
+    best =
+        std::min(best, moveCost(t1, t2, i, j, a, b) + enumerateAll(g, t1, t2, a, b, rest1, rest2));
   }
   return best;
 }
 
 /// Dynamic programming over the grid in lexicographic order (exact on this DAG).
 double dynamicProgramming(const Grid& g, const std::vector<double>& t1,
-                          const std::vector<double>& t2) {
+                          const std::vector<double>& t2, const Rest& rest1 = {},
+                          const Rest& rest2 = {}) {
   const int n1 = static_cast<int>(g.size()), n2 = static_cast<int>(g[0].size());
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> d(n1, std::vector<double>(n2, inf));
@@ -64,8 +78,11 @@ double dynamicProgramming(const Grid& g, const std::vector<double>& t1,
         d[i][j] = 0.0;
         continue;
       }
-      if (i > 0) d[i][j] = std::min(d[i][j], d[i - 1][j] + moveCost(t1, t2, i - 1, j, i, j));
-      if (j > 0) d[i][j] = std::min(d[i][j], d[i][j - 1] + moveCost(t1, t2, i, j - 1, i, j));
+      // (i-1, j) -> (i, j): arm 2 waits at j; (i, j-1) -> (i, j): arm 1 waits at i.
+      if (i > 0 && mayWait(rest2, j, n2))
+        d[i][j] = std::min(d[i][j], d[i - 1][j] + moveCost(t1, t2, i - 1, j, i, j));
+      if (j > 0 && mayWait(rest1, i, n1))
+        d[i][j] = std::min(d[i][j], d[i][j - 1] + moveCost(t1, t2, i, j - 1, i, j));
       if (i > 0 && j > 0)
         d[i][j] = std::min(d[i][j], d[i - 1][j - 1] + moveCost(t1, t2, i - 1, j - 1, i, j));
     }
@@ -73,7 +90,9 @@ double dynamicProgramming(const Grid& g, const std::vector<double>& t1,
 }
 
 void expectValidPath(const CoordinationResult& r, const Grid& g, const std::vector<double>& t1,
-                     const std::vector<double>& t2) {
+                     const std::vector<double>& t2, const Rest& rest1 = {},
+                     const Rest& rest2 = {}) {
+  const int n1 = static_cast<int>(g.size()), n2 = static_cast<int>(g[0].size());
   ASSERT_TRUE(r.found);
   ASSERT_FALSE(r.path.empty());
   EXPECT_EQ(r.path.front()[0], 0u);
@@ -88,6 +107,12 @@ void expectValidPath(const CoordinationResult& r, const Grid& g, const std::vect
       ASSERT_LE(di, 1u);
       ASSERT_LE(dj, 1u);
       ASSERT_GE(di + dj, 1u);
+      if (di == 0) {
+        EXPECT_TRUE(mayWait(rest1, static_cast<int>(r.path[k][0]), n1)) << "k " << k;
+      }
+      if (dj == 0) {
+        EXPECT_TRUE(mayWait(rest2, static_cast<int>(r.path[k][1]), n2)) << "k " << k;
+      }
       time +=
           moveCost(t1, t2, static_cast<int>(r.path[k - 1][0]), static_cast<int>(r.path[k - 1][1]),
                    static_cast<int>(r.path[k][0]), static_cast<int>(r.path[k][1]));
@@ -117,6 +142,7 @@ TEST(Coordination, ForbiddenRectangleMatchesBruteForce) {
 
 TEST(Coordination, RandomGridsMatchEnumerationAndDynamicProgramming) {
   std::mt19937_64 rng(42);
+  std::array<int, 2> solved{0, 0};
   for (int trial = 0; trial < 300; ++trial) {
     const bool tiny = trial < 150;
     std::uniform_int_distribution<std::size_t> size(tiny ? 2 : 5, tiny ? 6 : 30);
@@ -139,17 +165,92 @@ TEST(Coordination, RandomGridsMatchEnumerationAndDynamicProgramming) {
     };
     CoordinationSettings s;
     s.margin_cells = margin;
-    const CoordinationResult r = coordinate(t1, t2, collides, s);
-    const double expected =
-        tiny ? enumerateAll(eff, t1, t2, 0, 0) : dynamicProgramming(eff, t1, t2);
+    // Half the trials restrict waiting to random rest samples (waypoints), with a density
+    // from sparse to dense; the other half leave every sample a rest sample.
+    Rest rest1, rest2;
+    if (trial % 2 == 1) {
+      std::bernoulli_distribution is_rest(0.3 + 0.15 * (trial % 5));
+      for (std::size_t i = 0; i < n1; ++i) rest1.push_back(is_rest(rng));
+      for (std::size_t j = 0; j < n2; ++j) rest2.push_back(is_rest(rng));
+    }
+    const CoordinationResult r = coordinate(t1, t2, rest1, rest2, collides, s);
+    const double expected = tiny ? enumerateAll(eff, t1, t2, 0, 0, rest1, rest2)
+                                 : dynamicProgramming(eff, t1, t2, rest1, rest2);
     EXPECT_EQ(r.cells_checked, calls);
     if (std::isinf(expected)) {
       EXPECT_FALSE(r.found) << "trial " << trial;
     } else {
-      expectValidPath(r, eff, t1, t2);
+      ++solved[rest1.empty() ? 0 : 1];
+      expectValidPath(r, eff, t1, t2, rest1, rest2);
       EXPECT_NEAR(r.duration, expected, 1e-9) << "trial " << trial;
     }
+    if (trial < 150 && !rest1.empty()) {  // the two brute forces agree with each other too
+      const double e = enumerateAll(eff, t1, t2, 0, 0, rest1, rest2);
+      const double d = dynamicProgramming(eff, t1, t2, rest1, rest2);
+      if (std::isinf(e)) {
+        EXPECT_TRUE(std::isinf(d));
+      } else {
+        EXPECT_NEAR(e, d, 1e-9);
+      }
+    }
   }
+  // Both kinds of trial include solvable diagrams (the comparison is not vacuous).
+  EXPECT_GT(solved[0], 20);
+  EXPECT_GT(solved[1], 10);
+  std::cout << "solved: " << solved[0] << " unrestricted, " << solved[1] << " restricted\n";
+}
+
+TEST(Coordination, WaitsOnlyAtRestSamples) {
+  // Uniform unit samples, 11 per arm. Blocked: a rectangle i in [6, 8] x j in [3, 7], and
+  // (0, 1), (0, 2), so arm 1 cannot wait at its start. Arm 1 rests at 0, 5 and 10 (its
+  // waypoints), arm 2 only at its ends.
+  const std::size_t n = 11;
+  std::vector<double> t(n);
+  for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k);
+  Grid g(n, std::vector<char>(n, 0));
+  for (int i = 6; i <= 8; ++i)
+    for (int j = 3; j <= 7; ++j) g[i][j] = 1;
+  g[0][1] = g[0][2] = 1;
+  const CellCollision collides = [&](std::size_t i, std::size_t j) { return g[i][j] != 0; };
+  Rest rest1(n, false), rest2(n, false);
+  rest1[0] = rest1[5] = rest1[10] = true;
+  rest2[0] = rest2[10] = true;
+  // By hand: diagonal to (5, 5), arm 1 waits 2 at its waypoint 5, diagonal to (8, 10), arm 1
+  // alone to (10, 10): 5 + 2 + 3 + 2 = 12 (the unrestricted optimum is 12 too, waiting
+  // anywhere in i = 1..5).
+  const CoordinationResult r = coordinate(t, t, rest1, rest2, collides);
+  expectValidPath(r, g, t, t, rest1, rest2);
+  EXPECT_NEAR(r.duration, 12.0, 1e-12);
+  EXPECT_NEAR(enumerateAll(g, t, t, 0, 0, rest1, rest2), 12.0, 1e-12);
+  EXPECT_NEAR(coordinate(t, t, collides).duration, 12.0, 1e-12);
+  std::size_t waits = 0;
+  for (std::size_t k = 1; k < r.path.size(); ++k) {
+    if (r.path[k][0] == r.path[k - 1][0]) {
+      ++waits;
+      EXPECT_EQ(r.path[k][0], 5u) << "arm 1 waits at sample " << r.path[k][0];
+    }
+    if (r.path[k][1] == r.path[k - 1][1]) {
+      EXPECT_EQ(r.path[k][1], n - 1) << "arm 2 waits at sample " << r.path[k][1];
+    }
+  }
+  EXPECT_EQ(waits, 2u);
+
+  // Arm 1 resting only at its ends: it cannot wait before the rectangle; arm 2 waits at its
+  // start instead while arm 1 passes below: 6 + 4 + 6 = 16.
+  const Rest ends(n, false);
+  const CoordinationResult e = coordinate(t, t, ends, ends, collides);
+  expectValidPath(e, g, t, t, ends, ends);
+  EXPECT_NEAR(e.duration, 16.0, 1e-12);
+  EXPECT_NEAR(enumerateAll(g, t, t, 0, 0, ends, ends), 16.0, 1e-12);
+
+  // Block that too (arm 2 cannot wait at its start): only a mid-segment wait would pass, so
+  // the restricted diagram has no path while the unrestricted one does.
+  for (std::size_t i = 1; i < n; ++i) g[i][0] = 1;
+  EXPECT_FALSE(coordinate(t, t, ends, ends, collides).found);
+  EXPECT_TRUE(std::isinf(enumerateAll(g, t, t, 0, 0, ends, ends)));
+  EXPECT_TRUE(coordinate(t, t, collides).found);
+
+  EXPECT_THROW(coordinate(t, t, Rest(3, true), {}, collides), Error);
 }
 
 TEST(Coordination, WallMeansNoCoordination) {

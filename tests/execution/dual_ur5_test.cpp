@@ -2,6 +2,7 @@
 // coordinated, written as plan JSON, and the independent validator accepts them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
 #include "duet/planning/planner_factory.hpp"
+#include "duet/robot/kinematics.hpp"
 #include "duet/task/task_planner.hpp"
 #include "duet/validate/validator.hpp"
 
@@ -27,13 +29,119 @@ scene::Object cylinder(const std::string& id, double x, double y) {
   return o;
 }
 
+/// The sample-period argument of ExecutionSettings::coordination_margin_cells, measured: per
+/// pair of consecutive trajectory points, the bound sum_k |dq_k| r_k on any body point's
+/// displacement (r from the header: UR5 lengths plus 0.3 m of hand and object), and the TCP's
+/// and every link origin's actual displacement. Returns the largest bound.
+double maxDisplacementPerSample(const robot::RobotModel& robot, const execution::TimedPlan& tp) {
+  const double r[6] = {1.49, 1.40, 0.98, 0.59, 0.48, 0.38};
+  double bound = 0.0, moved = 0.0;
+  for (const auto& st : tp.steps)
+    for (int a = 0; a < kNumArms; ++a) {
+      if (!st.trajectories[a]) continue;
+      const robot::ArmModel& arm = robot.arms[a];
+      const auto& pts = st.trajectories[a]->points;
+      std::vector<Pose> l0(arm.links.size()), l1(arm.links.size());
+      for (std::size_t k = 1; k < pts.size(); ++k) {
+        double b = 0.0;
+        for (int j = 0; j < 6; ++j) b += std::abs(pts[k].q[j] - pts[k - 1].q[j]) * r[j];
+        robot::forwardKinematics(arm, pts[k - 1].q.data(), l0.data());
+        robot::forwardKinematics(arm, pts[k].q.data(), l1.data());
+        double m = (robot::tcpPose(arm, pts[k].q).translation() -
+                    robot::tcpPose(arm, pts[k - 1].q).translation())
+                       .norm();
+        for (std::size_t l = 0; l < l0.size(); ++l)
+          m = std::max(m, (l1[l].translation() - l0[l].translation()).norm());
+        EXPECT_LE(m, b + 1e-12);
+        bound = std::max(bound, b);
+        moved = std::max(moved, m);
+      }
+    }
+  std::cout << "per sample: body-point bound " << bound * 100 << " cm, largest TCP/link origin "
+            << moved * 100 << " cm\n";
+  EXPECT_LE(bound, 0.084);  // the header's worst case V h
+  return bound;
+}
+
+/// Every joint of every trajectory within the effective velocity and acceleration limits by
+/// finite differences (see expectWithinLimits in timing_test.cpp): |v| <= vmax,
+/// |v_{k+1} - v_k| <= amax (dt_k + dt_{k+1}) / 2, pauses entered and left at rest.
+void expectJointLimits(const robot::RobotModel& robot, const execution::TimedPlan& tp) {
+  const execution::ExecutionSettings settings;
+  for (const auto& st : tp.steps)
+    for (int a = 0; a < kNumArms; ++a) {
+      if (!st.trajectories[a]) continue;
+      std::vector<double> vmax, amax;
+      execution::effectiveLimits(robot.arms[a], settings, vmax, amax);
+      const auto& p = st.trajectories[a]->points;
+      for (std::size_t j = 0; j < vmax.size(); ++j) {
+        const double tol = 1e-6 * amax[j];
+        std::vector<double> v, dt;
+        for (std::size_t k = 1; k < p.size(); ++k) {
+          dt.push_back(p[k].t - p[k - 1].t);
+          ASSERT_GT(dt.back(), 0.0);
+          v.push_back((p[k].q[j] - p[k - 1].q[j]) / dt.back());
+          ASSERT_LE(std::abs(v.back()), vmax[j] * (1 + 1e-9));
+        }
+        for (std::size_t k = 0; k + 1 < v.size(); ++k)
+          ASSERT_LE(std::abs(v[k + 1] - v[k]), amax[j] * (dt[k] + dt[k + 1]) / 2 + tol)
+              << armName(a) << " joint " << j << " t=" << p[k + 1].t;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+          if ((p[k + 1].q - p[k].q).cwiseAbs().maxCoeff() != 0.0) continue;  // not a pause
+          if (k > 0) {
+            ASSERT_LE(std::abs(v[k - 1]), amax[j] * dt[k - 1] / 2 + tol);
+          }
+          if (k + 1 < v.size()) {
+            ASSERT_LE(std::abs(v[k + 1]), amax[j] * dt[k + 1] / 2 + tol);
+          }
+        }
+      }
+    }
+}
+
+std::string describe(const task::Plan& plan) {
+  std::string out;
+  for (std::size_t s = 0; s < plan.steps.size(); ++s)
+    for (int a = 0; a < kNumArms; ++a)
+      if (plan.steps[s].actions[a])
+        out +=
+            "step " + std::to_string(s + 1) + " " + armName(a) + " " +
+            (plan.steps[s].actions[a]->kind == planning::ActionKind::Grasp ? "grasp " : "remove ") +
+            std::to_string(plan.steps[s].actions[a]->object) + "; ";
+  return out;
+}
+
+/// The crossed scenes' plan as one step <R1's grasp, R2's grasp>: the planner may give the two
+/// grasps one step or two (that is the task planner's choice); these tests are about running
+/// them at the same time.
+void mergeIntoOneStep(task::Plan& plan) {
+  task::Step merged;
+  for (const auto& st : plan.steps)
+    for (int a = 0; a < kNumArms; ++a)
+      if (st.actions[a]) {
+        ASSERT_FALSE(merged.actions[a]) << "more than one action for " << armName(a);
+        merged.actions[a] = st.actions[a];
+      }
+  plan.steps = {merged};
+}
+
+/// The validator's violation is an arm meeting the other arm or the object the other arm
+/// grasps (A for R2, B for R1 in the crossed scenes).
+bool armsMeet(const std::string& violation) {
+  const auto has = [&](const char* what) { return violation.find(what) != std::string::npos; };
+  const bool r1_hits_a = has("R1 body") && has("'A'");
+  const bool r2_hits_b = has("R2 body") && has("'B'");
+  return has("hits R2") || has("hits R1") || r1_hits_a || r2_hits_b;
+}
+
 struct Outcome {
   task::Plan plan;
   execution::TimedPlan timed;
   validate::ValidationResult validation;
 };
 
-Outcome planAndValidate(const robot::RobotModel& robot, const scene::Scene& scene) {
+Outcome planAndValidate(const robot::RobotModel& robot, const scene::Scene& scene,
+                        bool one_step = false) {
   collision::CollisionWorld world(robot, scene);
   planning::PlannerSettings ps;
   ps.seed = 1;
@@ -41,6 +149,7 @@ Outcome planAndValidate(const robot::RobotModel& robot, const scene::Scene& scen
   Outcome out;
   out.plan = task::planTasks(*planner, task::TaskProblem{scene.targets, scene.assign});
   if (out.plan.status != task::PlanStatus::Solved) return out;
+  if (one_step) mergeIntoOneStep(out.plan);
   out.timed = execution::timePlan(world, out.plan);
   std::vector<std::string> names;
   for (const auto& o : scene.objects) names.push_back(o.id);
@@ -60,6 +169,8 @@ TEST(DualUr5, DesignExampleIsTimedAndValidates) {
               << execution::coordinationName(r.timed.steps[s].coordination) << " "
               << r.timed.steps[s].duration << " s " << r.timed.steps[s].note << "\n";
   std::cout << "makespan " << r.timed.makespan << " s; " << r.validation.summary() << "\n";
+  maxDisplacementPerSample(robot, r.timed);
+  expectJointLimits(robot, r.timed);
   EXPECT_TRUE(r.validation.valid) << r.validation.first_violation;
 }
 
@@ -79,15 +190,14 @@ TEST(DualUr5, CrossedHoldsCannotBeCoordinatedAndTheValidatorAgrees) {
   // one after the other and says they collide; the validator finds the same contact.
   const scene::Scene scene = crossedMiddle();
   const robot::RobotModel robot = io::loadRobot("dual_ur5");
-  const Outcome r = planAndValidate(robot, scene);
+  const Outcome r = planAndValidate(robot, scene, true);
   ASSERT_EQ(r.plan.status, task::PlanStatus::Solved) << r.plan.reason;
-  ASSERT_EQ(r.timed.steps.size(), 1u);
+  ASSERT_EQ(r.timed.steps.size(), 1u) << describe(r.plan);
   const execution::TimedStep& st = r.timed.steps[0];
   EXPECT_EQ(st.coordination, execution::Coordination::Sequential);
   EXPECT_NE(st.note.find("even so the arms collide"), std::string::npos) << st.note;
   EXPECT_FALSE(r.validation.valid);
-  EXPECT_NE(r.validation.first_violation.find("hits R2 body"), std::string::npos)
-      << r.validation.first_violation;
+  EXPECT_TRUE(armsMeet(r.validation.first_violation)) << r.validation.first_violation;
 }
 
 TEST(DualUr5, CollidingStepIsDelayedAndValidates) {
@@ -102,7 +212,8 @@ TEST(DualUr5, CollidingStepIsDelayedAndValidates) {
   auto planner = planning::makeMotionPlanner(ps, world);
   task::Plan plan = task::planTasks(*planner, task::TaskProblem{scene.targets, scene.assign});
   ASSERT_EQ(plan.status, task::PlanStatus::Solved) << plan.reason;
-  ASSERT_EQ(plan.steps.size(), 1u);
+  mergeIntoOneStep(plan);
+  ASSERT_EQ(plan.steps.size(), 1u) << describe(plan);
   for (auto& action : plan.steps[0].actions) {
     ASSERT_TRUE(action && action->path);
     auto path = std::make_shared<planning::ActionPath>(*action->path);
@@ -129,6 +240,8 @@ TEST(DualUr5, CollidingStepIsDelayedAndValidates) {
         robot, scene,
         validate::parsePlanJson(io::planToJson(plan, &tp, names, &robot).dump(), "plan"));
   };
+  maxDisplacementPerSample(robot, timed);
+  expectJointLimits(robot, timed);
   const validate::ValidationResult ok = replay(timed);
   EXPECT_TRUE(ok.valid) << ok.first_violation;
   std::cout << ok.summary() << "\n";
@@ -141,7 +254,7 @@ TEST(DualUr5, CollidingStepIsDelayedAndValidates) {
   EXPECT_EQ(naive.steps[0].coordination, execution::Coordination::Concurrent);
   const validate::ValidationResult bad = replay(naive);
   EXPECT_FALSE(bad.valid);
-  EXPECT_NE(bad.first_violation.find("hits R2"), std::string::npos) << bad.first_violation;
+  EXPECT_TRUE(armsMeet(bad.first_violation)) << bad.first_violation;
   EXPECT_LT(naive.makespan, timed.makespan);
 }
 

@@ -65,6 +65,21 @@ TEST(TrapezoidalProfile, SynchronizedOnTheSlowestJoint) {
   EXPECT_NEAR(p.peak_rate * 2.0, 1.0, 1e-12);
 }
 
+TEST(TrapezoidalProfile, StretchedProfileIsSlowerAndStillRestToRest) {
+  // 1 rad at v = 1, a = 2 (1.5 s) stretched to 3 s: k = 2, half the rate, a quarter of the
+  // acceleration; s(2 t) of the stretched = s(t) of the original.
+  const SegmentProfile p = trapezoidalProfile(vec({0.0}), vec({1.0}), {1.0}, {2.0});
+  const SegmentProfile q = stretchProfile(p, 3.0);
+  EXPECT_NEAR(q.duration, 3.0, 1e-12);
+  EXPECT_NEAR(q.accel_time, 1.0, 1e-12);
+  EXPECT_NEAR(q.peak_rate, 0.5, 1e-12);
+  EXPECT_NEAR(q.acceleration, 0.5, 1e-12);
+  for (double t : {0.1, 0.4, 0.75, 1.2, 1.49}) EXPECT_NEAR(q.s(2 * t), p.s(t), 1e-12);
+  EXPECT_EQ(q.rate(0.0), 0.0);
+  EXPECT_EQ(q.rate(3.0), 0.0);
+  EXPECT_THROW(stretchProfile(p, 1.0), Error);
+}
+
 TEST(TrapezoidalProfile, ZeroLengthSegmentTakesNoTime) {
   const SegmentProfile p = trapezoidalProfile(vec({0.3}), vec({0.3}), {1.0}, {1.0});
   EXPECT_EQ(p.duration, 0.0);
@@ -132,6 +147,7 @@ TEST(TimeActionPath, LimitsHoldAndPathIsFollowedOnRandomPaths) {
     // Velocity: finite differences between consecutive samples never exceed the limit.
     for (std::size_t i = 1; i < t.t.size(); ++i) {
       const double dt = t.t[i] - t.t[i - 1];
+      ASSERT_EQ(t.t[i], static_cast<double>(i) * s.sample_period);  // one uniform grid
       ASSERT_GT(dt, 0.0);
       ASSERT_LE(dt, s.sample_period + 1e-12);
       for (int d = 0; d < dof; ++d)
@@ -143,8 +159,26 @@ TEST(TimeActionPath, LimitsHoldAndPathIsFollowedOnRandomPaths) {
       const JointVector& a = path.waypoints[k];
       const JointVector& b = path.waypoints[k + 1];
       const SegmentProfile p = trapezoidalProfile(a, b, vmax, amax);
-      EXPECT_NEAR(t.waypoint_t[k + 1] - t.waypoint_t[k], p.duration, 1e-9);
+      // The segment lasts the time-optimal duration rounded up to whole sample periods.
+      const double seg = t.waypoint_t[k + 1] - t.waypoint_t[k];
+      EXPECT_GE(seg, p.duration - 1e-9);
+      EXPECT_LT(seg, p.duration + s.sample_period + 1e-9);
+      EXPECT_NEAR(seg / s.sample_period, std::round(seg / s.sample_period), 1e-9);
       if (p.duration == 0.0) continue;
+      // Its samples follow the stretched profile, which still respects both limits.
+      const SegmentProfile ps = stretchProfile(p, seg);
+      for (std::size_t i = t.waypoint_sample[k]; i <= t.waypoint_sample[k + 1]; ++i) {
+        const JointVector expect = a + ps.s(t.t[i] - t.waypoint_t[k]) * (b - a);
+        ASSERT_LT((t.q[i] - expect).cwiseAbs().maxCoeff(), 1e-9);
+      }
+      for (int m = 1; m < 100; ++m) {
+        const double hh = ps.duration / 100, tau = m * hh;
+        const double acc = (ps.s(tau + hh) - 2 * ps.s(tau) + ps.s(tau - hh)) / (hh * hh);
+        for (int d = 0; d < dof; ++d) {
+          ASSERT_LE(std::abs(acc * (b[d] - a[d])), amax[d] * (1 + 1e-6) + 1e-9);
+          ASSERT_LE(std::abs(ps.rate(tau) * (b[d] - a[d])), vmax[d] * (1 + 1e-9));
+        }
+      }
       const double h = p.duration / 1000;
       for (int m = 1; m < 1000; ++m) {
         const double tau = m * h;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 
 #include "duet/core/error.hpp"
@@ -78,6 +79,44 @@ void expectWithinVelocity(const TimedTrajectory& traj, double vmax) {
   }
 }
 
+/// Velocity and acceleration by finite differences between consecutive output points, against
+/// what the known profile allows. A rest-to-rest trapezoid with |q''| <= amax sampled at any
+/// times has secant velocities v_k with |v_k| <= vmax and |v_{k+1} - v_k| <= amax (dt_k +
+/// dt_{k+1}) / 2 (mean-value theorem); a pause (two equal points) must be entered and left at
+/// rest: the secant velocity of the interval before (after) it is at most amax dt / 2, the
+/// most a profile that stops (starts) at the pause's ends can have. An instant stop
+/// mid-segment at cruise speed fails that. Every pause is at a waypoint of `waypoints`.
+void expectWithinLimits(const TimedTrajectory& traj, double vmax, double amax,
+                        const std::vector<double>& waypoints, int* pauses = nullptr) {
+  const auto& p = traj.points;
+  const double tol = 1e-6 * amax;
+  std::vector<double> v, dt;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    dt.push_back(p[k].t - p[k - 1].t);
+    ASSERT_GT(dt.back(), 0.0);
+    v.push_back((p[k].q[0] - p[k - 1].q[0]) / dt.back());
+    ASSERT_LE(std::abs(v.back()), vmax * (1 + 1e-9)) << "t=" << p[k].t;
+  }
+  ASSERT_TRUE(v.empty() || std::abs(v.front()) <= amax * dt.front() / 2 + tol) << "start";
+  ASSERT_TRUE(v.empty() || std::abs(v.back()) <= amax * dt.back() / 2 + tol) << "end";
+  for (std::size_t k = 0; k + 1 < v.size(); ++k)
+    ASSERT_LE(std::abs(v[k + 1] - v[k]), amax * (dt[k] + dt[k + 1]) / 2 + tol)
+        << "t=" << p[k + 1].t;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (p[k + 1].q[0] != p[k].q[0]) continue;
+    if (pauses) ++*pauses;
+    bool at_waypoint = false;
+    for (double w : waypoints) at_waypoint = at_waypoint || std::abs(w - p[k].q[0]) < 1e-12;
+    EXPECT_TRUE(at_waypoint) << "pause at q=" << p[k].q[0] << ", t=" << p[k].t;
+    if (k > 0) {
+      EXPECT_LE(std::abs(v[k - 1]), amax * dt[k - 1] / 2 + tol) << "t=" << p[k].t;
+    }
+    if (k + 1 < v.size()) {
+      EXPECT_LE(std::abs(v[k + 1]), amax * dt[k + 1] / 2 + tol) << "t=" << p[k + 1].t;
+    }
+  }
+}
+
 // Both arms inside [0.4, 0.6] at once collide (a shared region of the workspace).
 const ArmsCollide kSharedRegion = [](const JointVector& a, const collision::Attachment*,
                                      const JointVector& b, const collision::Attachment*) {
@@ -138,6 +177,10 @@ TEST(TimePlan, CollidingStepIsDelayedAndReplaysCollisionFree) {
   const TimedTrajectory& b = *st.trajectories[1];
   expectWithinVelocity(a, 1.0);
   expectWithinVelocity(b, 1.0);
+  int pauses = 0;
+  expectWithinLimits(a, 1.0, 2.0, {0.0, 1.0}, &pauses);
+  expectWithinLimits(b, 1.0, 2.0, {0.0, 1.0}, &pauses);
+  EXPECT_GT(pauses, 0);  // someone waited (at a waypoint)
   // Independent replay at 1 ms: never both in the region.
   for (double t = 0; t <= st.duration; t += 0.001)
     ASSERT_FALSE(kSharedRegion(q1(at(a, t)), nullptr, q1(at(b, t)), nullptr)) << "t=" << t;
@@ -145,6 +188,36 @@ TEST(TimePlan, CollidingStepIsDelayedAndReplaysCollisionFree) {
   EXPECT_NEAR(at(a, a.grasp_t), 1.0, 1e-12);
   EXPECT_NEAR(at(b, b.grasp_t), 1.0, 1e-12);
   EXPECT_NEAR(at(a, *a.release_t), 0.0, 1e-12);
+}
+
+TEST(TimePlan, ForcedWaitIsAtAWaypointAndLimitsHold) {
+  // Both go out together (they meet in the shared region), R1 stops at 0.35 on its way
+  // back (a waypoint just past the region). Unrestricted, an arm could stop anywhere, e.g.
+  // mid-segment at cruise speed just before the region; now each arm waits only at a
+  // waypoint: R1 at home, 1.0 or 0.35, R2 at home or 1.0.
+  const robot::RobotModel robot = oneJointArms();
+  task::Plan plan;
+  task::Step s;
+  s.actions[0] = action(0, 0, planning::ActionKind::Remove, {0.0, 1.0, 0.35, 0.0}, 1, 3);
+  s.actions[1] = action(1, 1, planning::ActionKind::Remove, {0.0, 1.0, 0.0}, 1, 2);
+  plan.steps.push_back(s);
+  const TimedPlan tp = timePlan(robot, plan, kSharedRegion, unscaled());
+  const TimedStep& st = tp.steps[0];
+  ASSERT_EQ(st.coordination, Coordination::Delayed) << st.note;
+  const TimedTrajectory& a = *st.trajectories[0];
+  const TimedTrajectory& b = *st.trajectories[1];
+  int pauses = 0;
+  expectWithinLimits(a, 1.0, 2.0, {0.0, 0.35, 1.0}, &pauses);
+  expectWithinLimits(b, 1.0, 2.0, {0.0, 1.0}, &pauses);
+  EXPECT_GT(pauses, 0);
+  for (double t = 0; t <= st.duration; t += 0.001)
+    ASSERT_FALSE(kSharedRegion(q1(at(a, t)), nullptr, q1(at(b, t)), nullptr)) << "t=" << t;
+  // Exactly on the own profiles: every moving interval of R1 lasts one sample period.
+  for (std::size_t k = 1; k < a.points.size(); ++k)
+    if (a.points[k].q[0] != a.points[k - 1].q[0]) {
+      EXPECT_NEAR(a.points[k].t - a.points[k - 1].t, 0.01, 1e-9);
+    }
+  std::cout << "forced wait: " << st.duration << " s (" << st.note << ")\n";
 }
 
 TEST(TimePlan, CarriedObjectCountsOnlyWhileHeld) {
@@ -165,6 +238,8 @@ TEST(TimePlan, CarriedObjectCountsOnlyWhileHeld) {
   ASSERT_EQ(st.coordination, Coordination::Delayed);
   const TimedTrajectory& a = *st.trajectories[0];
   const TimedTrajectory& b = *st.trajectories[1];
+  expectWithinLimits(a, 1.0, 2.0, {0.0, 0.2, 1.0});
+  expectWithinLimits(b, 1.0, 2.0, {0.0, 1.0});
   for (double t = 0; t <= st.duration; t += 0.001) {
     const bool held = t >= a.grasp_t && t <= *a.release_t;
     ASSERT_FALSE(held && at(a, t) > 0.5 && at(b, t) > 0.5) << "t=" << t;

@@ -40,6 +40,23 @@ CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<d
                               const CellCollision& collides,
                               const CoordinationSettings& settings = {});
 
+/// The same, where an arm may wait only where it is at rest. A move that advances only arm 2
+/// while arm 1 stays at sample i is allowed only when rest1[i] (arm 1 is at rest there: a
+/// waypoint of its path, where its rest-to-rest profile stops), and symmetrically; each arm's
+/// first and last samples always count as rest. Empty vectors: every sample is a rest sample
+/// (the unrestricted diagram above). A* stays optimal over the restricted move set (removing
+/// moves keeps the heuristic admissible and consistent). With this rule each arm's re-timed
+/// schedule is its own profile with pauses inserted at rest samples only, so when every move
+/// takes each moving arm exactly its own sample interval (t1 and t2 on one uniform grid, as
+/// timeActionPath produces: a diagonal move then never slows an arm) the re-timed trajectory
+/// keeps the profile's velocity and acceleration bounds exactly. With unequal intervals a
+/// diagonal move stretches the faster arm's interval (velocity scaling), which does not.
+/// @throws duet::Error when a rest vector is neither empty nor of its arm's sample count.
+CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<double>& t2,
+                              const std::vector<bool>& rest1, const std::vector<bool>& rest2,
+                              const CellCollision& collides,
+                              const CoordinationSettings& settings = {});
+
 /// True when every cell of `path` (with the margin of `settings`) is free; `first_blocked`
 /// receives the index into `path` of the first blocked cell.
 bool pathFree(const std::vector<std::array<std::size_t, 2>>& path, std::size_t n1, std::size_t n2,
