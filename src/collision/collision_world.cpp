@@ -73,6 +73,33 @@ bool containsTable(const std::string& name) {
   return lower.find("table") != std::string::npos;
 }
 
+/// Per joint j, a bound on the distance from joint j's axis of any point of the bodies it
+/// moves, of the TCP and of an object of extent `carried` held at the TCP: the sum of the chain
+/// offsets after j plus the farthest body (or TCP + object) from the last joint's frame.
+std::vector<double> leverArms(const robot::ArmModel& model, double carried) {
+  const int dof = model.dof();
+  std::vector<double> after(static_cast<std::size_t>(dof) + 1, 0.0);
+  for (int j = dof - 1; j >= 0; --j)
+    after[j] = after[j + 1] + (j + 1 < dof ? model.joints[j + 1].origin.translation().norm() : 0.0);
+  // Farthest point of a body, measured from the frame of the joint moving it, plus the chain
+  // from that joint to the last one (a conservative but simple bound).
+  double tail = 0.0;
+  for (const auto& b : model.bodies) {
+    const auto& link = model.links[b.link];
+    const double reach = link.offset.translation().norm() + b.origin.translation().norm() +
+                         0.5 * b.shape.dims.norm() + b.shape.dims.x();
+    tail = std::max(tail, reach);
+  }
+  if (model.tip >= 0) {
+    const auto& tip = model.links[model.tip];
+    tail = std::max(
+        tail, tip.offset.translation().norm() + model.tip_to_tcp.translation().norm() + carried);
+  }
+  std::vector<double> lever(static_cast<std::size_t>(dof));
+  for (int j = 0; j < dof; ++j) lever[j] = after[j] + tail;
+  return lever;
+}
+
 }  // namespace
 
 /// One collision primitive with its FCL geometry, bounding volumes and current world pose.
@@ -119,7 +146,10 @@ struct ArmData {
   Body* carried = nullptr;           // the attached object's body while posed (in carried_bodies)
   std::vector<Body> carried_bodies;  // one per removable object, shrunk
   ObjectId carried_id = -1;
-  Aabb box;  // of every body (and the carried object)
+  Aabb box;                  // of every body (and the carried object)
+  std::vector<Body> parked;  // the other arm's bodies at its home (other_arm_at_home)
+  Aabb parked_box;
+  std::vector<double> lever;  // per joint: bound on any body point's distance from its axis
 };
 
 struct CollisionWorld::Impl {
@@ -127,6 +157,7 @@ struct CollisionWorld::Impl {
   std::array<ArmData, kNumArms> arms;
   std::vector<Body> cells;      // the robot's cell bodies (+ the table when the model has none)
   int table = -1;               // index into cells
+  Body exact_table;             // unpadded, for carried objects
   std::vector<Body> fixed;      // the scene's fixed objects
   std::vector<Body> removable;  // the scene's removable objects
   fcl::CollisionRequestd request;
@@ -191,13 +222,27 @@ struct CollisionWorld::Impl {
         if (collide(body, f))
           return describe("'" + body.name + "' vs fixed object '" + f.name + "'");
     }
+    if (!d.parked.empty() && (!settings.broad_phase || d.box.overlaps(d.parked_box))) {
+      const auto parkedHit = [&](const Body& x) -> const Body* {
+        for (const Body& p : d.parked)
+          if (collide(x, p)) return &p;
+        return nullptr;
+      };
+      for (const Body& body : d.bodies)
+        if (const Body* p = parkedHit(body))
+          return describe("'" + body.name + "' vs the other arm at home ('" + p->name + "')");
+      if (d.carried)
+        if (const Body* p = parkedHit(*d.carried))
+          return describe("carried object vs the other arm at home ('" + p->name + "')");
+    }
     for (const auto& [i, j] : d.self_pairs)
       if (collide(d.bodies[i], d.bodies[j]))
         return describe("self '" + d.bodies[i].name + "' vs '" + d.bodies[j].name + "'");
     if (d.carried) {
       const Body& c = *d.carried;
       for (int k = 0; k < n_cells; ++k)
-        if (collide(c, cells[k])) return describe("carried object vs " + cellName(k));
+        if (collide(c, k == table ? exact_table : cells[k]))
+          return describe("carried object vs " + cellName(k));
       for (const Body& f : fixed)
         if (collide(c, f)) return describe("carried object vs fixed object '" + f.name + "'");
       for (int i = 0; i < static_cast<int>(d.bodies.size()); ++i)
@@ -253,9 +298,15 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
   m.request.enable_contact = false;
   m.request.gjk_solver_type = fcl::GST_LIBCCD;
 
+  DUET_THROW_UNLESS(settings.padding >= 0.0 && settings.max_displacement > 0.0,
+                    "collision world: padding must be non-negative, max_displacement positive");
+  const double pad = -settings.padding;  // makeBody shrinks; a negative shrink inflates
   for (const auto& c : robot.cell_bodies) {
-    if (m.table < 0 && containsTable(c.name)) m.table = static_cast<int>(m.cells.size());
-    m.cells.push_back(makeBody(c.name, c.shape, 0.0, -1, c.origin));
+    if (m.table < 0 && containsTable(c.name)) {
+      m.table = static_cast<int>(m.cells.size());
+      m.exact_table = makeBody(c.name, c.shape, 0.0, -1, c.origin);
+    }
+    m.cells.push_back(makeBody(c.name, c.shape, pad, -1, c.origin));
   }
   if (m.table < 0) {
     const robot::Table& t = robot.table;
@@ -263,12 +314,13 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
     pose.translation() =
         Eigen::Vector3d(0.5 * (t.x_min + t.x_max), 0.5 * (t.y_min + t.y_max), -0.5 * t.thickness);
     m.table = static_cast<int>(m.cells.size());
-    m.cells.push_back(makeBody(
-        "table", Shape::box(t.x_max - t.x_min, t.y_max - t.y_min, t.thickness), 0.0, -1, pose));
+    const Shape box = Shape::box(t.x_max - t.x_min, t.y_max - t.y_min, t.thickness);
+    m.exact_table = makeBody("table", box, 0.0, -1, pose);
+    m.cells.push_back(makeBody("table", box, pad, -1, pose));
   }
-  for (const auto& f : scene.fixed) m.fixed.push_back(makeBody(f.id, f.shape, 0.0, -1, f.pose));
+  for (const auto& f : scene.fixed) m.fixed.push_back(makeBody(f.id, f.shape, pad, -1, f.pose));
   for (const auto& o : scene.objects)
-    m.removable.push_back(makeBody(o.id, o.shape, 0.0, -1, o.pose));
+    m.removable.push_back(makeBody(o.id, o.shape, pad, -1, o.pose));
 
   const int n_cells = static_cast<int>(m.cells.size());
   for (int a = 0; a < kNumArms; ++a) {
@@ -297,8 +349,25 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
                         "collision world: arm " + model.name + ": self pair out of range");
       d.self_pairs.emplace_back(i, j);
     }
-    for (const auto& o : scene.objects)
+    double carried_extent = 0.0;
+    for (const auto& o : scene.objects) {
       d.carried_bodies.push_back(makeBody(o.id, o.shape, settings.attached_tolerance, -1, o.pose));
+      carried_extent = std::max(carried_extent, 0.5 * o.shape.dims.norm() + o.shape.dims.x());
+    }
+    d.lever = leverArms(model, carried_extent);
+  }
+  if (settings.other_arm_at_home) {
+    for (int a = 0; a < kNumArms; ++a) {
+      const robot::ArmModel& other = robot.arms[1 - a];
+      if (other.home.size() != other.dof()) continue;
+      std::vector<Pose> poses(other.links.size(), Pose::Identity());
+      robot::forwardKinematics(other, other.home.data(), poses.data());
+      ArmData& d = m.arms[a];
+      for (const auto& b : other.bodies) {
+        d.parked.push_back(makeBody(b.name, b.shape, pad, -1, poses[b.link] * b.origin));
+        d.parked_box.extend(d.parked.back().box);
+      }
+    }
   }
 }
 
@@ -320,13 +389,29 @@ CheckResult CollisionWorld::checkState(ArmId arm, const JointVector& q,
 CheckResult CollisionWorld::checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
                                         double resolution, const Attachment* attached,
                                         bool stop_on_fixed) {
-  DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
   DUET_THROW_UNLESS(resolution > 0.0 && std::isfinite(resolution),
                     "collision world: motion resolution must be positive");
   DUET_THROW_UNLESS(a.size() == b.size(), "collision world: motion ends differ in size");
-  const double span = (b - a).cwiseAbs().maxCoeff();
-  const int segments =
-      a.size() == 0 ? 0 : static_cast<int>(std::ceil(std::max(0.0, span / resolution - 1e-9)));
+  const double span = a.size() == 0 ? 0.0 : (b - a).cwiseAbs().maxCoeff();
+  return sampleMotion(arm, a, b, span / resolution, attached, stop_on_fixed);
+}
+
+CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                                          const Attachment* attached, bool stop_on_fixed) {
+  DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
+  DUET_THROW_UNLESS(a.size() == b.size(), "collision world: motion ends differ in size");
+  const auto& lever = impl_->arms[arm].lever;
+  double sweep = 0.0;  // bound on any body point's displacement along the motion
+  for (Eigen::Index j = 0; j < a.size() && j < static_cast<Eigen::Index>(lever.size()); ++j)
+    sweep += std::abs(b[j] - a[j]) * lever[static_cast<std::size_t>(j)];
+  return sampleMotion(arm, a, b, sweep / impl_->settings.max_displacement, attached, stop_on_fixed);
+}
+
+CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                                         double steps, const Attachment* attached,
+                                         bool stop_on_fixed) {
+  DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
+  const int segments = a.size() == 0 ? 0 : static_cast<int>(std::ceil(std::max(0.0, steps - 1e-9)));
   CheckResult out;
   JointVector& s = impl_->arms[arm].sample;
   for (int i = 0; i <= segments; ++i) {

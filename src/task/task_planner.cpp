@@ -441,18 +441,29 @@ DistributionResult taskDistribution(const ManipulationTaskGraph& graph,
         if (i < 0 && j < 0) continue;
         if (i >= 0 && j >= 0 && remaining[i].object == remaining[j].object) continue;
         const std::array<int, kNumArms> pair{i, j};
-        // A grasp ends its arm: every other remaining removal must stay possible.
+        // A grasp ends its arm, which then holds its target where it lifted it, in the other
+        // arm's way: a target is grasped in the last step (nothing left after it, so both
+        // grasps run together, coordinated), or earlier only when a remaining action waits for
+        // it. Every other remaining removal must stay possible for the other arm.
         bool valid = true;
         for (ArmId r = 0; r < kNumArms && valid; ++r) {
           if (pair[r] < 0 || remaining[pair[r]].kind != ActionKind::Grasp) continue;
+          const ObjectId target = remaining[pair[r]].object;
           const ArmId h = 1 - r;
           const bool h_finishes =
               finished[h] || (pair[h] >= 0 && remaining[pair[h]].kind == ActionKind::Grasp);
+          bool actions_left = false, awaited = false;
           for (std::size_t k = 0; k < remaining.size() && valid; ++k) {
             if (static_cast<int>(k) == pair[0] || static_cast<int>(k) == pair[1]) continue;
-            if (remaining[k].kind != ActionKind::Remove) continue;
-            if (h_finishes || !remaining[k].arms[h]) valid = false;
+            const SequenceAction& other = remaining[k];
+            actions_left = true;
+            for (ArmId o = 0; o < kNumArms; ++o)
+              if (other.arms[o] && graph.answer(other.object, o).blocking_set.test(target))
+                awaited = true;
+            if (other.kind != ActionKind::Remove) continue;
+            if (h_finishes || !other.arms[h]) valid = false;
           }
+          if (actions_left && !awaited) valid = false;
         }
         if (!valid) continue;
         Score s;

@@ -29,8 +29,9 @@ robot::RobotModel oneJointCell() {
 
 class BothPhases : public ::testing::TestWithParam<bool> {
  protected:
+  // The hand-computed cases are about the exact geometry: no padding, samples by resolution.
   CollisionSettings settings() const {
-    CollisionSettings s;
+    CollisionSettings s = testing::exactSettings();
     s.broad_phase = GetParam();
     return s;
   }
@@ -255,7 +256,8 @@ INSTANTIATE_TEST_SUITE_P(CollisionWorld, BothPhases, ::testing::Values(true, fal
 TEST(CollisionWorld, CountsChecksPerInstance) {
   const robot::RobotModel robot = oneJointCell();
   scene::Scene scene;
-  CollisionWorld a(robot, scene), b(robot, scene);
+  CollisionWorld a(robot, scene, testing::exactSettings()),
+      b(robot, scene, testing::exactSettings());
   for (int i = 0; i < 3; ++i) a.checkState(0, q1(0.1 * i));
   b.checkMotion(1, q1(0), q1(1.0), 0.1);  // 10 segments, 11 configurations
   EXPECT_EQ(a.collisionChecks(), 3u);
@@ -307,6 +309,31 @@ TEST(CollisionWorld, BroadPhaseAgreesWithFclEverywhere) {
   EXPECT_GT(fixed, 300);
   EXPECT_LT(fixed, 2700);
   EXPECT_GT(touching, 30);
+}
+
+// Padding: an obstacle 3 mm from the capsule's surface is a hit with the default 5 mm padding
+// and a miss without; a carried object resting on the table is checked against the exact table.
+TEST(CollisionWorld, PaddingInflatesObstaclesButNotTheTableForCarriedObjects) {
+  const robot::RobotModel robot = oneJointCell();
+  scene::Scene scene;
+  // Arm 0's capsule (r 0.05) lies along x from the base at z = 0.5 when q = 0.
+  scene.objects.push_back(cylinder("O1", 0.5, 0.083, 0.5, 0.03, 0.1));
+  CollisionWorld padded(robot, scene), exact(robot, scene, testing::exactSettings());
+  EXPECT_EQ(members(padded.checkState(0, q1(0)).hits), (std::vector<ObjectId>{0}));
+  EXPECT_TRUE(exact.checkState(0, q1(0)).hits.none());
+}
+
+// certifyMotion samples densely enough that no body point moves more than max_displacement:
+// a 1 rad turn of a joint whose bodies reach r from its axis takes at least r / d samples.
+TEST(CollisionWorld, MotionSamplesBoundTheDisplacementOfEveryPoint) {
+  const robot::RobotModel robot = oneJointCell();
+  CollisionWorld world(robot, scene::Scene{});
+  world.certifyMotion(0, q1(0), q1(1.0));
+  double reach = 0.0;  // farthest body point from the joint axis, computed from the model
+  for (const auto& b : robot.arms[0].bodies)
+    reach = std::max(reach, b.origin.translation().norm() + 0.5 * b.shape.dims.norm());
+  EXPECT_GE(static_cast<double>(world.collisionChecks()),
+            reach / world.settings().max_displacement);
 }
 
 }  // namespace

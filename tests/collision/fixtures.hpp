@@ -6,10 +6,19 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "duet/collision/collision_world.hpp"
 #include "duet/robot/robot_model.hpp"
 #include "duet/scene/scene.hpp"
 
 namespace duet::testing {
+
+/// Exact geometry: no padding, motions sampled by the resolution alone.
+inline collision::CollisionSettings exactSettings() {
+  collision::CollisionSettings s;
+  s.padding = 0.0;
+  s.max_displacement = 1e9;
+  return s;
+}
 
 inline Pose translation(double x, double y, double z) {
   Pose p = Pose::Identity();

@@ -15,8 +15,9 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${consumer_build} RESULT_VARIAB
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the consumer failed: ${rc}")
 endif()
-execute_process(COMMAND ${consumer_build}/consumer RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+execute_process(COMMAND ${consumer_build}/consumer ${prefix}/share/duet/robots/dual_ur5.yaml
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "running the consumer failed: ${rc} ${out}")
+  message(FATAL_ERROR "running the consumer failed: ${rc} ${out} ${err}")
 endif()
 message(STATUS "consumer says: ${out}")

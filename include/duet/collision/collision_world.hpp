@@ -32,6 +32,19 @@ struct CollisionSettings {
   /// Cheap bounding-volume rejection (AABBs, bounding capsules) before FCL's narrow phase and
   /// exact capsule/sphere tests without FCL. False: every pair goes to FCL (for benchmarks).
   bool broad_phase = true;
+  /// The other arm, parked at its home configuration, is a fixed obstacle for checkState and
+  /// checkMotion: every path planned for one arm is then free of the other arm at rest, so two
+  /// actions of a step can always run one after the other. armsCollide is unaffected.
+  bool other_arm_at_home = true;
+  /// Everything an arm can hit (table, cell, fixed and removable objects, the parked arm) is
+  /// inflated by this much (m) for the arm and what it carries; the carried object is checked
+  /// against the exact table (it stood on it).
+  double padding = 0.0025;
+  /// certifyMotion samples so that no point of the arm (or of a carried object) moves more
+  /// than this (m) between samples, using a per-joint bound on the distance of any body point
+  /// from the joint's axis. With max_displacement <= 2 * padding, a motion whose samples are
+  /// free is free everywhere in between (for the exact geometry).
+  double max_displacement = 0.005;
 };
 
 /// FCL-backed collision queries for one arm at a time (and arm against arm), over the initial
@@ -62,6 +75,12 @@ class CollisionWorld {
   CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b, double resolution,
                           const Attachment* attached = nullptr, bool stop_on_fixed = true);
 
+  /// checkMotion sampled so that no point of the arm (or of what it carries) moves more than
+  /// settings().max_displacement between samples: with max_displacement <= 2 * padding, a
+  /// motion certified free is free everywhere in between, not only at its samples.
+  CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                            const Attachment* attached = nullptr, bool stop_on_fixed = true);
+
   /// True when the two arms (hands, carried objects included) touch each other.
   bool armsCollide(const JointVector& q1, const Attachment* attached1, const JointVector& q2,
                    const Attachment* attached2);
@@ -78,6 +97,9 @@ class CollisionWorld {
   const CollisionSettings& settings() const;
 
  private:
+  CheckResult sampleMotion(ArmId arm, const JointVector& a, const JointVector& b, double steps,
+                           const Attachment* attached, bool stop_on_fixed);
+
   struct Impl;
   const robot::RobotModel& robot_;
   const scene::Scene& scene_;

@@ -47,8 +47,10 @@ struct DistributionResult {
 /// answer for that arm, gone in an earlier step; a grasped target counts as gone) with, in
 /// order: the most actions, the most removals, the most SA actions unlocked (SA actions whose
 /// blocking set for one of their arms holds the object), the smallest object ids (R1 first).
-/// An arm grasps its target only once every other remaining removal can still be done by the
-/// other arm; then that arm is finished. An arm with nothing ready in a step is idle.
+/// A target is grasped in the last step (the arm then holds it where it lifted it, in the other
+/// arm's way, so both grasps run together, coordinated), or earlier only when a remaining
+/// action waits for it; that arm is finished. An arm with nothing ready in a
+/// step is idle.
 DistributionResult taskDistribution(const ManipulationTaskGraph& graph,
                                     const std::vector<SequenceAction>& sa);
 
