@@ -311,13 +311,13 @@ TEST(CollisionWorld, BroadPhaseAgreesWithFclEverywhere) {
   EXPECT_GT(touching, 30);
 }
 
-// Padding: an obstacle 3 mm from the capsule's surface is a hit with the default 5 mm padding
+// Padding: an obstacle 2 mm from the capsule's surface is a hit with the default 2.5 mm padding
 // and a miss without; a carried object resting on the table is checked against the exact table.
 TEST(CollisionWorld, PaddingInflatesObstaclesButNotTheTableForCarriedObjects) {
   const robot::RobotModel robot = oneJointCell();
   scene::Scene scene;
   // Arm 0's capsule (r 0.05) lies along x from the base at z = 0.5 when q = 0.
-  scene.objects.push_back(cylinder("O1", 0.5, 0.083, 0.5, 0.03, 0.1));
+  scene.objects.push_back(cylinder("O1", 0.5, 0.082, 0.5, 0.03, 0.1));
   CollisionWorld padded(robot, scene), exact(robot, scene, testing::exactSettings());
   EXPECT_EQ(members(padded.checkState(0, q1(0)).hits), (std::vector<ObjectId>{0}));
   EXPECT_TRUE(exact.checkState(0, q1(0)).hits.none());
