@@ -53,13 +53,19 @@ ObjectSet keepMask(ObjectId object, const ObjectSet& gone) {
 
 void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
               std::vector<ObjectSet>& labels, const collision::Attachment* attached,
-              const ObjectSet& allowed, const ObjectSet& keep, double resolution) {
+              const ObjectSet& allowed, const ObjectSet& keep, double resolution,
+              std::uint64_t* certify_checks) {
   for (std::size_t i = 0; i + 2 < points.size(); ++i) {
     for (std::size_t j = points.size() - 1; j >= i + 2; --j) {
       const auto r = world.checkMotion(arm, points[i], points[j], resolution, attached, true);
       if (r.fixed_collision) continue;
-      const ObjectSet hits = r.hits & keep;
+      ObjectSet hits = r.hits & keep;
       if (!isSubset(hits, allowed)) continue;
+      if (certify_checks) {
+        const auto c = certify(world, arm, points[i], points[j], attached, *certify_checks);
+        if (c.fixed_collision || !isSubset(c.hits & keep, allowed)) continue;
+        hits = c.hits & keep;
+      }
       points.erase(points.begin() + static_cast<std::ptrdiff_t>(i) + 1,
                    points.begin() + static_cast<std::ptrdiff_t>(j));
       labels.erase(labels.begin() + static_cast<std::ptrdiff_t>(i) + 1,
@@ -68,6 +74,15 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
       break;
     }
   }
+}
+
+collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
+                               const JointVector& b, const collision::Attachment* attached,
+                               std::uint64_t& checks) {
+  const std::uint64_t c0 = world.collisionChecks();
+  auto r = world.certifyMotion(arm, a, b, attached, true);
+  checks += world.collisionChecks() - c0;
+  return r;
 }
 
 double pathLength(const std::vector<JointVector>& points) {

@@ -28,9 +28,20 @@ ObjectSet keepMask(ObjectId object, const ObjectSet& gone);
 /// from each waypoint, the farthest later waypoint reachable by a straight motion with no fixed
 /// collision and hits (within `keep`) inside `allowed` replaces the waypoints between.
 /// `labels[i]` is the label (within keep) of segment i; it is updated alongside.
+/// With `certify_checks` non-null, a shortcut passing the check at `resolution` is accepted
+/// only when PlanningWorld::certifyMotion also finds no fixed collision and no hit outside
+/// `allowed`; its label is then the certified one and the checks this costs are added to
+/// *certify_checks (so certified input stays certified).
 void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
               std::vector<ObjectSet>& labels, const collision::Attachment* attached,
-              const ObjectSet& allowed, const ObjectSet& keep, double resolution);
+              const ObjectSet& allowed, const ObjectSet& keep, double resolution,
+              std::uint64_t* certify_checks = nullptr);
+
+/// Certifies one segment (PlanningWorld::certifyMotion, stopping at a fixed collision) and adds
+/// the checks it costs to `checks`.
+collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
+                               const JointVector& b, const collision::Attachment* attached,
+                               std::uint64_t& checks);
 
 /// Length of a polyline.
 double pathLength(const std::vector<JointVector>& points);

@@ -50,6 +50,7 @@ struct Edge {
   double len;
   ObjectSet label;
   std::uint8_t state;
+  bool certified = false;  ///< label and state come from PlanningWorld::certifyMotion
 };
 
 struct Roadmap {
@@ -75,15 +76,24 @@ struct Conn {
   double len;
   ObjectSet label;
   std::uint8_t state;
+  bool certified = false;
+};
+
+/// Label of a roadmap edge carrying an attachment class.
+struct CarrySlot {
+  std::uint8_t state = kUnknown;
+  ObjectSet label;
+  bool certified = false;
 };
 
 struct CandCache {
   detail::Candidate cand;
   std::uint8_t approach_state = kUnknown, lift_state = kUnknown;
+  bool approach_certified = false, lift_certified = false;
   ObjectSet approach_label, lift_label;
   std::vector<Conn> pre_conns, lift_conns;
   int carry_class = 0;  // index into ObjectCache::carry (candidates that collide alike share it)
-  double approach_len = 0.0, lift_len = 0.0, lift_drop = 0.0;
+  double approach_len = 0.0, lift_len = 0.0, lift_drop = 0.0, lift_home = 0.0;
 };
 
 struct ObjectCache {
@@ -92,7 +102,7 @@ struct ObjectCache {
   std::vector<CandCache> cands;
   std::vector<std::vector<std::pair<int, int>>> pre_at_vertex;  // vertex -> (cand, conn)
   /// Carry labels per attachment class: roadmap edge -> (state, label).
-  std::vector<std::unordered_map<int, std::pair<std::uint8_t, ObjectSet>>> carry;
+  std::vector<std::unordered_map<int, CarrySlot>> carry;
 };
 
 /// Attachments collide alike when the object's frame sits at the same place in the TCP frame
@@ -240,7 +250,7 @@ struct McrPlanner::Impl {
     DUET_THROW_UNLESS(object >= 0 && object < static_cast<int>(list.size()),
                       "mcr: object index " + std::to_string(object) + " out of range");
     ObjectCache& oc = list[static_cast<std::size_t>(object)];
-    const JointVector drop = rm.q[1];
+    const JointVector drop = rm.q[1], home = rm.q[0];
     if (!oc.loaded) {
       const bool symmetric = world.symmetricAboutZ(object);
       std::vector<Pose> classes;
@@ -256,6 +266,7 @@ struct McrPlanner::Impl {
         cc.approach_len = detail::distance(g.pregrasp, g.grasp);
         cc.lift_len = detail::distance(g.grasp, g.lift);
         cc.lift_drop = detail::distance(g.lift, drop);
+        cc.lift_home = detail::distance(g.lift, home);
         oc.cands.push_back(std::move(cc));
       }
       oc.carry.resize(classes.size());
@@ -266,12 +277,14 @@ struct McrPlanner::Impl {
       const int n = static_cast<int>(rm.q.size());
       for (std::size_t c = 0; c < oc.cands.size(); ++c) {
         CandCache& cc = oc.cands[c];
-        const auto connect = [&](const JointVector& q, int always, std::vector<Conn>& conns) {
+        const auto connect = [&](const JointVector& q, std::initializer_list<int> always,
+                                 std::vector<Conn>& conns) {
           std::vector<Conn> old = std::move(conns);
           conns.clear();
           auto nn = nearest(rm, q, n, -1, settings.k_grasp_neighbors);
-          if (std::none_of(nn.begin(), nn.end(), [&](const auto& p) { return p.second == always; }))
-            nn.emplace_back(0.0, always);
+          for (int a : always)
+            if (std::none_of(nn.begin(), nn.end(), [&](const auto& p) { return p.second == a; }))
+              nn.emplace_back(0.0, a);
           for (const auto& [d, v] : nn) {
             Conn conn{v, detail::distance(q, rm.q[static_cast<std::size_t>(v)]), {}, kUnknown};
             for (const Conn& o : old)
@@ -279,11 +292,12 @@ struct McrPlanner::Impl {
             conns.push_back(conn);
           }
         };
-        connect(cc.cand.grasp.pregrasp, 0, cc.pre_conns);
+        connect(cc.cand.grasp.pregrasp, {0}, cc.pre_conns);
         for (std::size_t i = 0; i < cc.pre_conns.size(); ++i)
           oc.pre_at_vertex[static_cast<std::size_t>(cc.pre_conns[i].v)].emplace_back(
               static_cast<int>(c), static_cast<int>(i));
-        connect(cc.cand.grasp.lift, 1, cc.lift_conns);
+        // Lift -> drop (removal) and lift -> home (a target is carried home and held there).
+        connect(cc.cand.grasp.lift, {1, 0}, cc.lift_conns);
       }
       oc.version = rm.version;
     }
@@ -339,7 +353,6 @@ struct McrPlanner::Impl {
               cc.lift_state == kValid ? &cc.lift_label : nullptr, nullptr);
           return;
         case kLift:
-          if (kind != ActionKind::Remove) return;
           for (std::size_t i = 0; i < cc.lift_conns.size(); ++i) {
             const Conn& conn = cc.lift_conns[i];
             if (conn.state == kInvalid) continue;
@@ -354,13 +367,13 @@ struct McrPlanner::Impl {
             const int other = ed.u == v ? ed.v : ed.u;
             const auto& carry = oc->carry[static_cast<std::size_t>(cc.carry_class)];
             const auto it = carry.find(e);
-            if (it != carry.end() && it->second.first == kInvalid) continue;
+            if (it != carry.end() && it->second.state == kInvalid) continue;
             f(pack(kB, uc, static_cast<std::uint64_t>(other)), ed.len,
               pack(kCarry, uc, static_cast<std::uint64_t>(e)),
-              it != carry.end() ? &it->second.second : nullptr,
+              it != carry.end() && it->second.state == kValid ? &it->second.label : nullptr,
               ed.state == kValid ? &ed.label : nullptr);  // carrying hits what the arm hits
           }
-          if (v == 1) {
+          if (v == 1 && kind == ActionKind::Remove) {
             static const ObjectSet kEmpty;
             if (rm.dh_free)
               f(pack(kGoal, 0, 0), rm.dh_len, pack(kKnown, 0, 0), &kEmpty, nullptr);
@@ -427,7 +440,7 @@ struct McrPlanner::Impl {
           auto& slot = oc->carry[static_cast<std::size_t>(cc.carry_class)][i];
           return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
                                      rm.q[static_cast<std::size_t>(e.v)], res, att, true),
-                       slot.first, slot.second);
+                       slot.state, slot.label);
         }
         default:
           label.reset();
@@ -438,13 +451,13 @@ struct McrPlanner::Impl {
     bool isGoal(std::uint64_t n) const {
       const std::uint64_t type = typeOf(n);
       if (!oc) return type == kA && vertOf(n) == plain_goal;
-      if (kind == ActionKind::Grasp) return type == kLift;
+      if (kind == ActionKind::Grasp) return type == kB && vertOf(n) == 0;  // carried home
       return type == kGoal || (type == kC && vertOf(n) == 0);
     }
 
     double remaining(const CandCache& cc) const {
       return cc.approach_len + cc.lift_len +
-             (kind == ActionKind::Remove ? cc.lift_drop + dh_len : 0.0);
+             (kind == ActionKind::Remove ? cc.lift_drop + dh_len : cc.lift_home);
     }
 
     double heuristic(std::uint64_t n) {
@@ -474,6 +487,8 @@ struct McrPlanner::Impl {
           return remaining(cc) - cc.approach_len - cc.lift_len;
         }
         case kB:
+          if (kind != ActionKind::Remove)
+            return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[0]);
           return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[1]) + dh_len;
         case kC:
           return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[0]);
@@ -529,6 +544,24 @@ RoadmapStats McrPlanner::roadmapStats(ArmId arm) const {
 
 MotionResult McrPlanner::query(const MotionQuery& query) { return impl_->query(query); }
 
+namespace {
+
+/// Where a segment of a reconstructed path comes from: the cached label, state and
+/// certification flag of the graph edge it follows, and what it carries.
+struct SegRef {
+  ObjectSet* label = nullptr;
+  std::uint8_t* state = nullptr;
+  bool* certified = nullptr;
+  const collision::Attachment* attached = nullptr;
+  bool roadmap = false;  ///< a roadmap edge (nothing carried)
+};
+
+/// Certification rounds of one query: a fixed collision or a larger cover found by
+/// certification re-runs the search with the corrected labels.
+constexpr int kCertifyRounds = 8;
+
+}  // namespace
+
 MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
   const auto t0 = Clock::now();
   const std::uint64_t c0 = world.collisionChecks();
@@ -545,108 +578,155 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     return finish(result);
   }
   const ObjectSet keep = detail::keepMask(q.object, q.gone);
-  McrSearchResult sr;
-  for (int round = 0;; ++round) {
-    if (q.kind == ActionKind::Remove) ensureDropHome(q.arm, rm);
-    Graph g{*this,
-            q.arm,
-            rm,
-            oc,
-            q.kind,
-            0,
-            std::vector<double>(rm.q.size(), -1.0),
-            rm.dh_free ? rm.dh_len : detail::distance(rm.q[1], rm.q[0]),
-            &rm.q[0]};
-    sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, settings.mcr_mode,
-                         settings.max_labels);
-    ++result.stats.paths_computed;
-    if (!sr.found && sr.truncated) {
-      sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, McrMode::Greedy,
-                           settings.max_labels);
-      ++result.stats.paths_computed;
-    }
-    if (sr.found || round >= settings.max_densify_rounds) break;
-    densify(q.arm, rm);
-    oc = &objectCache(q.arm, q.object, rm);
-  }
-  if (!sr.found) {
-    result.reason =
-        "no path in the roadmap for any of " + std::to_string(oc->cands.size()) + " grasps";
-    return finish(result);
-  }
+  std::uint64_t& cert_checks = result.stats.certification_checks;
+  int densified = 0;
 
-  // Path reconstruction: waypoints, segment labels, phase boundaries.
+  // Search, reconstruct, certify every edge of the path; repeat while certification changes
+  // what the search relied on.
   std::vector<JointVector> pts;
-  std::vector<ObjectSet> labels;  // labels[i]: segment pts[i] -> pts[i + 1]
+  std::vector<ObjectSet> labels;  // labels[i]: segment pts[i] -> pts[i + 1] (certified)
   std::size_t pre = 0, gr = 0, lift = 0, drop = 0;
   const detail::Candidate* cand = nullptr;
-  for (std::size_t k = 0; k < sr.path.size(); ++k) {
-    const std::uint64_t n = sr.path[k];
-    const std::uint64_t type = typeOf(n);
-    if (k > 0) {
-      // Label of the edge just traversed (cached by the search).
-      const std::uint64_t t = sr.tokens[k - 1];
-      ObjectSet l;
-      const int tc = candOf(t), ti = vertOf(t);
-      switch (typeOf(t)) {
-        case kRm:
-          l = rm.edges[static_cast<std::size_t>(ti)].label;
+  ObjectSet cover;
+  for (int cround = 0;; ++cround) {
+    McrSearchResult sr;
+    for (;;) {
+      if (q.kind == ActionKind::Remove) ensureDropHome(q.arm, rm);
+      Graph g{*this,
+              q.arm,
+              rm,
+              oc,
+              q.kind,
+              0,
+              std::vector<double>(rm.q.size(), -1.0),
+              rm.dh_free ? rm.dh_len : detail::distance(rm.q[1], rm.q[0]),
+              &rm.q[0]};
+      sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, settings.mcr_mode,
+                           settings.max_labels);
+      ++result.stats.paths_computed;
+      if (!sr.found && sr.truncated) {
+        sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, McrMode::Greedy,
+                             settings.max_labels);
+        ++result.stats.paths_computed;
+      }
+      if (sr.found || densified >= settings.max_densify_rounds) break;
+      densify(q.arm, rm);
+      ++densified;
+      oc = &objectCache(q.arm, q.object, rm);
+    }
+    if (!sr.found) {
+      result.reason = cround > 0 ? "no certified path"
+                                 : "no path in the roadmap for any of " +
+                                       std::to_string(oc->cands.size()) + " grasps";
+      return finish(result);
+    }
+
+    // Path reconstruction: waypoints, the graph edge of each segment, phase boundaries.
+    pts.clear();
+    labels.clear();
+    std::vector<SegRef> refs;
+    cand = nullptr;
+    const auto roadmapRef = [&](int e) {
+      Edge& ed = rm.edges[static_cast<std::size_t>(e)];
+      return SegRef{&ed.label, &ed.state, &ed.certified, nullptr, true};
+    };
+    for (std::size_t k = 0; k < sr.path.size(); ++k) {
+      const std::uint64_t n = sr.path[k];
+      const std::uint64_t type = typeOf(n);
+      if (k > 0) {
+        const std::uint64_t t = sr.tokens[k - 1];
+        const int tc = candOf(t), ti = vertOf(t);
+        SegRef ref;
+        if (typeOf(t) != kRm && typeOf(t) != kKnown) {
+          CandCache& cc = oc->cands[static_cast<std::size_t>(tc)];
+          const collision::Attachment* att = &cc.cand.attachment;
+          switch (typeOf(t)) {
+            case kPreConn: {
+              Conn& c = cc.pre_conns[static_cast<std::size_t>(ti)];
+              ref = {&c.label, &c.state, &c.certified, nullptr, false};
+              break;
+            }
+            case kApproach:
+              ref = {&cc.approach_label, &cc.approach_state, &cc.approach_certified, nullptr,
+                     false};
+              break;
+            case kLiftEdge:
+              ref = {&cc.lift_label, &cc.lift_state, &cc.lift_certified, att, false};
+              break;
+            case kLiftConn: {
+              Conn& c = cc.lift_conns[static_cast<std::size_t>(ti)];
+              ref = {&c.label, &c.state, &c.certified, att, false};
+              break;
+            }
+            case kCarry: {
+              CarrySlot& slot = oc->carry[static_cast<std::size_t>(cc.carry_class)][ti];
+              ref = {&slot.label, &slot.state, &slot.certified, att, false};
+              break;
+            }
+            default:
+              break;
+          }
+        } else if (typeOf(t) == kRm) {
+          ref = roadmapRef(ti);
+        }
+        if (type == kC && typeOf(sr.path[k - 1]) == kB) continue;  // hand opens at drop
+        if (type == kGoal) {
+          for (std::size_t e = 0; e < rm.dh_edges.size(); ++e) {
+            refs.push_back(roadmapRef(rm.dh_edges[e]));
+            pts.push_back(rm.q[static_cast<std::size_t>(rm.dh_vertices[e + 1])]);
+          }
+          continue;
+        }
+        refs.push_back(ref);
+      }
+      switch (type) {
+        case kPre:
+          cand = &oc->cands[static_cast<std::size_t>(candOf(n))].cand;
+          pre = pts.size();
+          pts.push_back(cand->grasp.pregrasp);
           break;
-        case kPreConn:
-          l = oc->cands[static_cast<std::size_t>(tc)].pre_conns[static_cast<std::size_t>(ti)].label;
+        case kGr:
+          gr = pts.size();
+          pts.push_back(cand->grasp.grasp);
           break;
-        case kApproach:
-          l = oc->cands[static_cast<std::size_t>(tc)].approach_label;
-          break;
-        case kLiftEdge:
-          l = oc->cands[static_cast<std::size_t>(tc)].lift_label;
-          break;
-        case kLiftConn:
-          l = oc->cands[static_cast<std::size_t>(tc)]
-                  .lift_conns[static_cast<std::size_t>(ti)]
-                  .label;
-          break;
-        case kCarry:
-          l = oc->carry[static_cast<std::size_t>(
-              oc->cands[static_cast<std::size_t>(tc)].carry_class)][ti]
-                  .second;
+        case kLift:
+          lift = pts.size();
+          pts.push_back(cand->grasp.lift);
           break;
         default:
-          break;
+          if (type == kB && vertOf(n) == 1 && q.kind == ActionKind::Remove) drop = pts.size();
+          pts.push_back(rm.q[static_cast<std::size_t>(vertOf(n))]);
       }
-      if (type == kC && typeOf(sr.path[k - 1]) == kB) continue;  // hand opens at drop
-      if (type == kGoal) {
-        for (std::size_t e = 0; e < rm.dh_edges.size(); ++e) {
-          labels.push_back(rm.edges[static_cast<std::size_t>(rm.dh_edges[e])].label & keep);
-          pts.push_back(rm.q[static_cast<std::size_t>(rm.dh_vertices[e + 1])]);
-        }
+    }
+
+    // Certification of every segment not certified yet (cached across queries).
+    bool fixed = false;
+    cover.reset();
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+      const SegRef& ref = refs[i];
+      if (!ref.label) {  // cannot happen: every segment follows an evaluated edge
+        fixed = true;
         continue;
       }
-      labels.push_back(l & keep);
+      if (!*ref.certified) {
+        const auto r = detail::certify(world, q.arm, pts[i], pts[i + 1], ref.attached, cert_checks);
+        *ref.certified = true;
+        *ref.label = r.hits;
+        *ref.state = r.fixed_collision ? kInvalid : kValid;
+        if (ref.roadmap) rm.dh_known = false;  // the drop -> home path may have changed
+      }
+      if (*ref.state == kInvalid) fixed = true;
+      labels.push_back(*ref.label & keep);
+      cover |= labels.back();
     }
-    switch (type) {
-      case kPre:
-        cand = &oc->cands[static_cast<std::size_t>(candOf(n))].cand;
-        pre = pts.size();
-        pts.push_back(cand->grasp.pregrasp);
-        break;
-      case kGr:
-        gr = pts.size();
-        pts.push_back(cand->grasp.grasp);
-        break;
-      case kLift:
-        lift = pts.size();
-        pts.push_back(cand->grasp.lift);
-        break;
-      default:
-        if (type == kB && vertOf(n) == 1) drop = pts.size();
-        pts.push_back(rm.q[static_cast<std::size_t>(vertOf(n))]);
+    if (!fixed && (isSubset(cover, sr.cover) || cround + 1 >= kCertifyRounds)) break;
+    if (cround + 1 >= kCertifyRounds) {
+      result.reason = "no certified path";
+      return finish(result);
     }
   }
-  ObjectSet cover;
-  for (const auto& l : labels) cover |= l;
 
-  // Shortcut the planned parts, each with its own attachment.
+  // Shortcut the planned parts, each with its own attachment (shortcuts certified too).
   std::vector<JointVector> out;
   std::vector<ObjectSet> out_labels;
   const auto part = [&](std::size_t a, std::size_t b, const collision::Attachment* att) {
@@ -655,7 +735,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     std::vector<ObjectSet> l(labels.begin() + static_cast<std::ptrdiff_t>(a),
                              labels.begin() + static_cast<std::ptrdiff_t>(b));
     if (settings.shortcut)
-      detail::shortcut(world, q.arm, p, l, att, cover, keep, settings.resolution);
+      detail::shortcut(world, q.arm, p, l, att, cover, keep, settings.resolution, &cert_checks);
     if (!out.empty()) p.erase(p.begin());
     out.insert(out.end(), p.begin(), p.end());
     out_labels.insert(out_labels.end(), l.begin(), l.end());
@@ -673,9 +753,13 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     part(lift, drop, &cand->attachment);
     path->release_index = out.size() - 1;
     part(drop, pts.size() - 1, nullptr);
+  } else {
+    part(lift, pts.size() - 1, &cand->attachment);  // carried home, held there
+    path->release_index = out.size();
   }
-  if (q.kind != ActionKind::Remove) path->release_index = out.size();
   path->waypoints = std::move(out);
+  // Every segment is certified (the search path's edges, or a certified shortcut): the set is
+  // exactly what the path hits.
   for (const auto& l : out_labels) result.blocking_set |= l;
   result.blocking_set &= keep;
   result.status = MotionStatus::Found;

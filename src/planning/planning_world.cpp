@@ -42,6 +42,11 @@ class CollisionPlanningWorld final : public PlanningWorld {
                                      bool stop_on_fixed) override {
     return world_.checkMotion(arm, a, b, resolution, attached, stop_on_fixed);
   }
+  collision::CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                                       const collision::Attachment* attached,
+                                       bool stop_on_fixed) override {
+    return world_.certifyMotion(arm, a, b, attached, stop_on_fixed);
+  }
   bool symmetricAboutZ(ObjectId object) const override {
     return world_.scene().objects.at(static_cast<std::size_t>(object)).shape.type ==
            ShapeType::Cylinder;

@@ -284,8 +284,11 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
   const std::uint64_t qseed = mix(mix(mix(settings.seed, static_cast<std::uint64_t>(q.arm)),
                                       static_cast<std::uint64_t>(q.object)),
                                   static_cast<std::uint64_t>(q.kind));
-  std::optional<Segment> back;  // drop -> home, planned once per query
+  std::optional<Segment> back;  // drop -> home, planned once per query (again if uncertified)
   bool back_tried = false;
+  int back_attempt = 0;
+  std::uint64_t& cert_checks = result.stats.certification_checks;
+  int uncertified = 0;  // candidates whose path certification found a fixed collision
 
   std::shared_ptr<ActionPath> best;
   ObjectSet best_set;
@@ -298,64 +301,92 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
     const auto lifting =
         world.checkMotion(q.arm, g.grasp, g.lift, settings.resolution, &c.attachment, true);
     if (approach.fixed_collision || lifting.fixed_collision) continue;
-    const std::uint64_t cseed = mix(qseed, ci);
-    auto to_pre = plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats);
-    if (!to_pre) continue;
-    std::optional<Segment> carry;
-    if (q.kind == ActionKind::Remove) {
-      carry = plan(q.arm, g.lift, drop, &c.attachment, keep, mix(cseed, 20), result.stats);
-      if (!carry) continue;
-      if (!back_tried) {
-        back = plan(q.arm, drop, home, nullptr, keep, mix(qseed, 30), result.stats);
+    // A path that fails certification is planned once more with other seeds.
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const std::uint64_t cseed = mix(mix(qseed, ci), static_cast<std::uint64_t>(attempt));
+      auto to_pre = plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats);
+      if (!to_pre) break;
+      // Remove: lift -> drop carrying, then drop -> home. Grasp: lift -> home carrying (the
+      // target is held at home).
+      const bool removal = q.kind == ActionKind::Remove;
+      auto carry = plan(q.arm, g.lift, removal ? drop : home, &c.attachment, keep, mix(cseed, 20),
+                        result.stats);
+      if (!carry) break;
+      if (removal && !back_tried) {
+        back = plan(q.arm, drop, home, nullptr, keep,
+                    mix(mix(qseed, 30), static_cast<std::uint64_t>(back_attempt)), result.stats);
         back_tried = true;
       }
-      if (!back) break;
-    }
-    std::optional<Segment> back_used = back;
-    ObjectSet set = to_pre->set() | (approach.hits & keep) | (lifting.hits & keep);
-    if (carry) set |= carry->set() | back->set();
-    if (settings.shortcut) {
-      detail::shortcut(world, q.arm, to_pre->points, to_pre->labels, nullptr, set, keep,
-                       settings.resolution);
-      if (carry) {
+      if (removal && !back) break;
+      std::optional<Segment> back_used;
+      if (removal) back_used = back;
+      ObjectSet set = to_pre->set() | (approach.hits & keep) | (lifting.hits & keep) | carry->set();
+      if (back_used) set |= back_used->set();
+      if (settings.shortcut) {
+        detail::shortcut(world, q.arm, to_pre->points, to_pre->labels, nullptr, set, keep,
+                         settings.resolution);
         detail::shortcut(world, q.arm, carry->points, carry->labels, &c.attachment, set, keep,
                          settings.resolution);
-        back_used = *back;
-        detail::shortcut(world, q.arm, back_used->points, back_used->labels, nullptr, set, keep,
-                         settings.resolution);
+        if (back_used)
+          detail::shortcut(world, q.arm, back_used->points, back_used->labels, nullptr, set, keep,
+                           settings.resolution);
       }
-      set = to_pre->set() | (approach.hits & keep) | (lifting.hits & keep);
-      if (carry) set |= carry->set() | back_used->set();
-    }
-    auto path = std::make_shared<ActionPath>();
-    path->arm = q.arm;
-    path->object = q.object;
-    path->kind = q.kind;
-    path->tcp_T_object = c.attachment.tcp_T_object;
-    path->waypoints = to_pre->points;
-    path->waypoints.push_back(g.grasp);
-    path->grasp_index = path->waypoints.size() - 1;
-    path->waypoints.push_back(g.lift);
-    if (carry) {
+      auto path = std::make_shared<ActionPath>();
+      path->arm = q.arm;
+      path->object = q.object;
+      path->kind = q.kind;
+      path->tcp_T_object = c.attachment.tcp_T_object;
+      path->waypoints = to_pre->points;
+      path->waypoints.push_back(g.grasp);
+      path->grasp_index = path->waypoints.size() - 1;
+      path->waypoints.push_back(g.lift);
       path->waypoints.insert(path->waypoints.end(), carry->points.begin() + 1, carry->points.end());
-      path->release_index = path->waypoints.size() - 1;
-      path->waypoints.insert(path->waypoints.end(), back_used->points.begin() + 1,
-                             back_used->points.end());
-    } else {
-      path->release_index = path->waypoints.size();
+      std::size_t back_from = path->waypoints.size();
+      if (back_used) {
+        path->release_index = path->waypoints.size() - 1;
+        back_from = path->release_index;
+        path->waypoints.insert(path->waypoints.end(), back_used->points.begin() + 1,
+                               back_used->points.end());
+      } else {
+        path->release_index = path->waypoints.size();
+      }
+      // Certification of the final path: its blocking set is exactly what it hits.
+      const collision::Attachment* att = &c.attachment;
+      bool fixed = false, back_fixed = false;
+      set.reset();
+      for (std::size_t i = 0; i + 1 < path->waypoints.size() && !fixed; ++i) {
+        const auto r = detail::certify(world, q.arm, path->waypoints[i], path->waypoints[i + 1],
+                                       path->carriedOn(i) ? att : nullptr, cert_checks);
+        if (r.fixed_collision) {
+          fixed = true;
+          back_fixed = i >= back_from;
+        }
+        set |= r.hits & keep;
+      }
+      if (fixed) {
+        ++uncertified;
+        if (back_fixed) {  // plan drop -> home again for the next attempt
+          back_tried = false;
+          ++back_attempt;
+        }
+        continue;
+      }
+      const double len = detail::pathLength(path->waypoints);
+      if (!best || set.count() < best_set.count() ||
+          (set.count() == best_set.count() && len < best_len)) {
+        best = path;
+        best_set = set;
+        best_len = len;
+      }
+      break;
     }
-    const double len = detail::pathLength(path->waypoints);
-    if (!best || set.count() < best_set.count() ||
-        (set.count() == best_set.count() && len < best_len)) {
-      best = path;
-      best_set = set;
-      best_len = len;
-    }
-    if (best_set.none() && settings.rrt_stop_at_free) break;
+    if (q.kind == ActionKind::Remove && back_tried && !back) break;  // no way back home
+    if (best && best_set.none() && settings.rrt_stop_at_free) break;
   }
   if (!best) {
-    result.reason =
-        "RRT-Connect found no path for any of " + std::to_string(cands.size()) + " grasps";
+    result.reason = uncertified > 0 ? "no certified path"
+                                    : "RRT-Connect found no path for any of " +
+                                          std::to_string(cands.size()) + " grasps";
     return finish(result);
   }
   result.status = MotionStatus::Found;

@@ -39,7 +39,10 @@ void expectPathRespectsBlockingSet(DiscWorld& w, const MotionQuery& q, const Mot
     ASSERT_LT(p.release_index, p.waypoints.size());
     EXPECT_TRUE(p.waypoints[p.release_index].isApprox(w.drop(q.arm)));
   } else {
+    // A target is carried back home and held there.
     EXPECT_EQ(p.release_index, p.waypoints.size());
+    EXPECT_TRUE(p.waypoints.back().isApprox(w.home(q.arm)));
+    EXPECT_LT(p.grasp_index + 1, p.waypoints.size() - 1);
   }
   ASSERT_GT(p.grasp_index, 0u);
   collision::Attachment att{q.object, p.tcp_T_object};
@@ -78,11 +81,12 @@ ObjectSet setOf(std::initializer_list<int> ids) {
 }
 
 /// Target O1 at (0.3, 0) inside a closed fixed ring whose single gap (towards R1) is plugged by
-/// O2; with `second_ring`, an outer ring whose gap is plugged by O3.
+/// O2; with `second_ring`, an outer ring whose gap is plugged by O3. O1 is small enough to be
+/// carried out through the gaps (a grasped target is carried home).
 std::unique_ptr<DiscWorld> ringedTarget(bool second_ring) {
   auto w = std::make_unique<DiscWorld>();
   w->pregrasp_gap = 0.07;
-  w->objects.push_back({0.3, 0.0, 0.06});  // O1: target
+  w->objects.push_back({0.3, 0.0, 0.02});  // O1: target
   w->objects.push_back({0.1, 0.0, 0.06});  // O2: plugs the inner gap
   w->addFixedRing(0.3, 0.0, 0.2, 0.04, {M_PI}, 0.35);
   if (second_ring) {
@@ -139,14 +143,14 @@ TEST_P(DiscPlanners, TargetBehindTwoObstaclesThatMustBothGo) {
 }
 
 /// O1 ringed by removable discs O2..O12 with a gap facing +x that only R2 can reach (R1 is
-/// limited to x <= 0.6, R2 to x >= 0.4).
+/// limited to x <= 0.6, R2 to x >= 0.4); O1 fits through the gap, carried.
 std::unique_ptr<DiscWorld> gapForTheOtherArm() {
   auto w = std::make_unique<DiscWorld>();
   w->arms[0].hi = Eigen::Vector2d(0.6, 1.0);
   w->arms[1].lo = Eigen::Vector2d(0.4, -1.0);
   w->arms[1].home = Eigen::Vector2d(0.9, 0.0);
   w->arms[1].drop = Eigen::Vector2d(0.9, 0.9);
-  w->objects.push_back({0.5, 0.0, 0.05});
+  w->objects.push_back({0.5, 0.0, 0.02});
   for (int i = 1; i < 12; ++i) {
     const double a = 2 * M_PI * i / 12;
     w->objects.push_back({0.5 + 0.2 * std::cos(a), 0.2 * std::sin(a), 0.06});
@@ -185,7 +189,8 @@ TEST_P(DiscPlanners, TargetReachableOnlyByR2) {
 }
 
 /// O1 inside a fixed ring whose wide gap holds a small removable O2: the point robot passes
-/// beside O2 (grasp is free) but O1 carried out does not (removal needs O2 gone).
+/// beside O2 but O1 carried out does not (removal, and grasp, which carries O1 home, need O2
+/// gone); a target carried only as far as the lift would be free.
 std::unique_ptr<DiscWorld> carryBlocked() {
   auto w = std::make_unique<DiscWorld>();
   w->pregrasp_gap = 0.07;
@@ -202,8 +207,13 @@ TEST_P(DiscPlanners, CarriedObjectCollisionsCount) {
   const MotionQuery grasp{0, 0, ActionKind::Grasp, {}};
   const auto rg = planner->query(grasp);
   ASSERT_EQ(rg.status, MotionStatus::Found) << rg.reason;
-  EXPECT_TRUE(rg.blocking_set.none()) << rg.blocking_set.to_string();
+  EXPECT_EQ(rg.blocking_set, setOf({1}));
   expectPathRespectsBlockingSet(w, grasp, rg);
+  // With O2 gone both are free.
+  const auto rg2 = planner->query({0, 0, ActionKind::Grasp, setOf({1})});
+  ASSERT_EQ(rg2.status, MotionStatus::Found) << rg2.reason;
+  EXPECT_TRUE(rg2.blocking_set.none()) << rg2.blocking_set.to_string();
+  expectPathRespectsBlockingSet(w, {0, 0, ActionKind::Grasp, setOf({1})}, rg2);
   const MotionQuery remove{0, 0, ActionKind::Remove, {}};
   const auto rr = planner->query(remove);
   ASSERT_EQ(rr.status, MotionStatus::Found) << rr.reason;

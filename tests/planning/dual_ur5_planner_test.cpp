@@ -1,5 +1,6 @@
 // Both geometric planners on constructed dual_ur5 scenes with known answers; every returned path
-// is re-checked with CollisionWorld::checkMotion at a finer resolution.
+// is re-checked with CollisionWorld::checkMotion at a finer resolution and certified with
+// CollisionWorld::certifyMotion (free once its blocking set is gone).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,6 +64,26 @@ PlannerSettings settingsFor(PlannerKind kind) {
   return s;
 }
 
+/// Certifies every segment (CollisionWorld::certifyMotion, carried object on the carried
+/// segments): no fixed collision anywhere, and the removable objects hit (outside the object
+/// itself and `gone`) are exactly the blocking set, so the path is free once it is gone.
+void expectCertifiedFree(collision::CollisionWorld& world, const MotionQuery& q,
+                         const MotionResult& r) {
+  ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
+  const ActionPath& p = *r.path;
+  ObjectSet keep = ~q.gone;
+  keep.reset(static_cast<std::size_t>(q.object));
+  const collision::Attachment att{q.object, p.tcp_T_object};
+  ObjectSet hit;
+  for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
+    const auto c = world.certifyMotion(q.arm, p.waypoints[i], p.waypoints[i + 1],
+                                       p.carriedOn(i) ? &att : nullptr, false);
+    EXPECT_FALSE(c.fixed_collision) << "segment " << i << " of " << p.waypoints.size() - 1;
+    hit |= c.hits & keep;
+  }
+  EXPECT_EQ(hit, r.blocking_set) << "certified hits vs blocking set";
+}
+
 /// Re-checks every segment at resolution 0.01 with its attachment: no fixed collision, hits only
 /// inside blocking_set (plus gone and the object itself).
 void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const MotionQuery& q,
@@ -72,9 +93,12 @@ void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const Motio
   const ActionPath& p = *r.path;
   const robot::ArmModel& arm = world.robot().arms[static_cast<std::size_t>(q.arm)];
   EXPECT_TRUE(p.waypoints.front().isApprox(arm.home));
+  EXPECT_TRUE(p.waypoints.back().isApprox(arm.home));  // a target is carried home and held
   if (q.kind == ActionKind::Remove) {
-    EXPECT_TRUE(p.waypoints.back().isApprox(arm.home));
     EXPECT_TRUE(p.waypoints.at(p.release_index).isApprox(arm.drop));
+  } else {
+    EXPECT_EQ(p.release_index, p.waypoints.size());
+    EXPECT_LT(p.grasp_index + 1, p.waypoints.size() - 1);  // grasp -> lift -> ... -> home
   }
   EXPECT_FALSE(r.blocking_set.test(static_cast<std::size_t>(q.object)));
   ObjectSet allowed = r.blocking_set | q.gone;
@@ -87,6 +111,7 @@ void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const Motio
         << "segment " << i << ": " << world.describeFixedCollision(q.arm, p.waypoints[i + 1]);
     EXPECT_TRUE(isSubset(c.hits, allowed)) << "segment " << i << " hits " << c.hits.to_string();
   }
+  expectCertifiedFree(world, q, r);
 }
 
 std::string serialize(const MotionResult& r) {
@@ -223,6 +248,32 @@ TEST_P(DualUr5Planners, SameSceneSameSeedSameAnswersByteForByte) {
     else
       EXPECT_EQ(all, first);
   }
+}
+
+/// Every answer (both arms, every object, both kinds) on two scenes certifies free once its
+/// blocking set is gone.
+TEST_P(DualUr5Planners, EveryPathCertifiesFreeWithItsBlockingSetGone) {
+  const std::vector<scene::Scene> scenes = {ringWithGap(),
+                                            pluggedRing(0.6, 0.3, 0.25, M_PI, 0.75, {0.0})};
+  int found = 0;
+  for (const auto& scene : scenes) {
+    collision::CollisionWorld world(dualUr5(), scene);
+    auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+    for (ArmId arm = 0; arm < kNumArms; ++arm)
+      for (ObjectId o = 0; o < static_cast<ObjectId>(scene.objects.size()); ++o)
+        for (auto kind : {ActionKind::Grasp, ActionKind::Remove}) {
+          if (o > 3 && kind == ActionKind::Grasp) continue;  // keep the test short
+          const MotionQuery q{arm, o, kind, {}};
+          const auto r = planner->query(q);
+          if (r.status != MotionStatus::Found) continue;
+          ++found;
+          EXPECT_GT(r.stats.certification_checks, 0u);
+          EXPECT_LE(r.stats.certification_checks, r.stats.collision_checks);
+          SCOPED_TRACE("arm " + std::to_string(arm) + " object " + std::to_string(o));
+          expectPathRespectsBlockingSet(world, q, r);
+        }
+  }
+  EXPECT_GE(found, 10);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPlanners, DualUr5Planners,

@@ -13,7 +13,7 @@ enum class ActionKind { Remove, Grasp };
 
 /// The joint-space path of a whole action, as straight segments between waypoints:
 /// home -> ... -> pre-grasp -> grasp (hand closes) -> lift -> ... -> drop (hand opens) -> ... -> home
-/// for a removal; home -> ... -> grasp -> lift for a target.
+/// for a removal; home -> ... -> grasp -> lift -> ... -> home (carried back, held) for a target.
 struct ActionPath {
   ArmId arm = 0;
   ObjectId object = -1;

@@ -25,10 +25,15 @@ struct RoadmapStats {
 /// hit) are computed lazily and cached, so objects that are gone are masked, never re-checked.
 /// A query searches one layered graph for the whole action (design.md): roadmap from home to a
 /// pre-grasp, the straight approach and lift of that grasp, the roadmap carrying the object
-/// (labels cached per grasp) to the drop configuration, the roadmap back home; the
+/// (labels cached per grasp) to the drop configuration, the roadmap back home (a target is
+/// carried back to home instead and held there: no return layer); the
 /// minimum-constraint-removal search (McrSearcher) returns the fewest blocking objects over all
-/// grasps, ties broken by joint-space path length. Deterministic for a seed and a sequence of
-/// queries (a failed query densifies the roadmap).
+/// grasps, ties broken by joint-space path length. Every edge of the path found is then
+/// certified (PlanningWorld::certifyMotion; result cached in the edge's label): an edge with a
+/// fixed collision is marked invalid and the search re-run, as it is when certification adds
+/// objects to the cover (up to 8 rounds; "no certified path" otherwise). Shortcuts are
+/// certified too, so the blocking set is exactly what the returned path hits.
+/// Deterministic for a seed and a sequence of queries (a failed query densifies the roadmap).
 class McrPlanner final : public MotionPlanner {
  public:
   /// `world` must outlive the planner.

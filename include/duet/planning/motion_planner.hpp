@@ -27,6 +27,8 @@ struct MotionStats {
   double time_s = 0.0;               ///< wall time of this query
   std::uint64_t paths_computed = 0;  ///< motion plans computed (e.g. one per grasp tried)
   std::uint64_t collision_checks = 0;
+  /// Of collision_checks, those made certifying paths (PlanningWorld::certifyMotion).
+  std::uint64_t certification_checks = 0;
 };
 
 /// The answer: a path for the whole action and the blocking set SO(arm, object), the smallest

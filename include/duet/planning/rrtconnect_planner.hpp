@@ -11,10 +11,13 @@ namespace duet::planning {
 
 /// The paper's planner (section III-A, V; `--planner rrtconnect`): for each reachable grasp,
 /// OMPL RRT-Connect plans every free-space segment of the action (home -> pre-grasp,
-/// lift -> drop carrying the object, drop -> home), first with removable objects as obstacles
-/// (so a free path is found whenever RRT-Connect finds one), then with only fixed geometry
-/// invalidating states; the blocking set is collected along the final (shortcut) path, and the
-/// grasp whose action has the smallest set wins (ties: shorter path). Each RRT-Connect call
+/// lift -> drop carrying the object, drop -> home; for a target, lift -> home carrying it),
+/// first with removable objects as obstacles (so a free path is found whenever RRT-Connect
+/// finds one), then with only fixed geometry invalidating states. The final (shortcut) path is
+/// certified segment by segment (PlanningWorld::certifyMotion): its blocking set is what the
+/// certification hits; a fixed collision there makes the grasp be planned once more with other
+/// seeds, then skipped ("no certified path" when no grasp is left). The grasp whose action has
+/// the smallest set wins (ties: shorter path). Each RRT-Connect call
 /// runs for a fixed number of iterations with a sampler seeded from the settings' seed and the
 /// query, so answers do not depend on the order of queries or on wall-clock time (unless the
 /// safety time limit is hit).
