@@ -59,6 +59,9 @@ NARRATIVES = {
     },
 }
 
+# Also run `duet validate` on every plan (set by --validate); an invalid plan scores as exit 3.
+VALIDATE = False
+
 # Region where objects may be placed, per robot: (xmin, xmax, ymax).
 REGIONS = {"dual_ur5": (0.35, 0.85, 0.45), "planar_dual": (0.1, 1.0, 0.6)}
 
@@ -69,10 +72,10 @@ def object_yaml(o):
     if o["shape"] == "cylinder":
         r, h = o["radius"], o["height"]
         return (f"  - {{id: {o['id']}, shape: cylinder, radius: {r}, height: {h}, "
-                f"xyz: [{o['x']:.3f}, {o['y']:.3f}, {h / 2:.4g}]}}")
+                f"xyz: [{o['x']:.3f}, {o['y']:.3f}, {o.get('z', h / 2):.4g}]}}")
     s, h = o["side"], o["height"]
     return (f"  - {{id: {o['id']}, shape: box, size: [{s}, {s}, {h}], "
-            f"xyz: [{o['x']:.3f}, {o['y']:.3f}, {h / 2:.4g}]}}")
+            f"xyz: [{o['x']:.3f}, {o['y']:.3f}, {o.get('z', h / 2):.4g}]}}")
 
 
 def scene_yaml(scene, header=""):
@@ -120,9 +123,9 @@ def load_scene_yaml(path):
             nums = [float(v) for v in re.findall(r"-?\d+\.?\d*(?:e-?\d+)?", line.split("shape")[1])]
             o = {"id": m.group(1), "shape": m.group(2)}
             if o["shape"] == "cylinder":
-                o["radius"], o["height"], o["x"], o["y"] = nums[0], nums[1], nums[2], nums[3]
+                o["radius"], o["height"], o["x"], o["y"], o["z"] = nums[0:5]
             else:
-                o["side"], o["height"], o["x"], o["y"] = nums[0], nums[2], nums[3], nums[4]
+                o["side"], o["height"], o["x"], o["y"], o["z"] = nums[0], nums[2], nums[3], nums[4], nums[5]
             scene["objects"].append(o)
     return scene
 
@@ -141,6 +144,12 @@ def run_plan(duet, scene, planner="mcr", seed=None):
         if rc == 2 or not os.path.exists(out):
             return rc, None, None
         plan = json.load(open(out))
+        if rc == 0 and VALIDATE:
+            # A plan that `duet validate` rejects counts as no plan (exit 3 here).
+            v = subprocess.run([duet, "validate", path, out], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL).returncode
+            if v != 0:
+                rc = 3
     nodes = {n["id"]: n for n in plan["graph"]["nodes"]}
     steps = []
     for s in plan["steps"]:
@@ -323,7 +332,12 @@ def main():
     p.add_argument("--robot", default="dual_ur5")
     for q in (s, c, p, t):
         q.add_argument("--duet", default="build/bin/duet")
+    for q in (s, c):
+        q.add_argument("--validate", action="store_true",
+                       help="count a plan that duet validate rejects as no plan")
     args = ap.parse_args()
+    global VALIDATE
+    VALIDATE = getattr(args, "validate", False)
 
     if args.cmd == "topview":
         topview(load_scene_yaml(args.scene), args.output)

@@ -6,6 +6,8 @@
 name: planar_dual
 urdf: planar_dual.urdf
 table_link: table
+# The TCP cannot leave its plane: a grasped box is carried at grasp height (no lift).
+lift_height: 0
 arms:
   R1:
     base_link: R1_base_link

@@ -204,7 +204,9 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
     }
     const collision::Attachment carried{object, frames[g].inverse()};
     Pose pre_pose = world_T_tcp * Eigen::Translation3d(-settings.pregrasp_distance, 0, 0);
-    Pose lift_pose = Eigen::Translation3d(0, 0, settings.lift_height) * world_T_tcp;
+    const double lift_height =
+        settings.robot_lift_height ? world.robot().lift_height : settings.lift_height;
+    Pose lift_pose = Eigen::Translation3d(0, 0, lift_height) * world_T_tcp;
     for (const JointVector& ik : sols) {
       // Of the 2 pi-equivalent values of each joint, the one nearest home (planners start there).
       const JointVector q =
@@ -224,7 +226,9 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
         fail(kPregrasp, "the approach pregrasp->grasp has a fixed collision");
         continue;
       }
-      const auto lift = branchSolution(model, lift_pose, q, world_T_tcp, settings, why);
+      const auto lift = lift_height == 0.0
+                            ? std::optional<JointVector>(q)
+                            : branchSolution(model, lift_pose, q, world_T_tcp, settings, why);
       if (!lift) {
         fail(kLift, why);
         continue;

@@ -389,11 +389,16 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
   }
   Reader reader{file};
   if (!root.IsMap()) fail(file, root, "(top level)", "expected a map, got " + describe(root));
-  reader.allowOnly(root, "", {"name", "urdf", "table_link", "arms"});
+  reader.allowOnly(root, "", {"name", "urdf", "table_link", "lift_height", "arms"});
 
   RobotModel model;
   model.source = file;
   model.name = root["name"] ? reader.string(root["name"], "name") : fs::path(file).stem().string();
+  if (root["lift_height"]) {
+    model.lift_height = reader.number(root["lift_height"], "lift_height");
+    if (model.lift_height < 0)
+      fail(file, root["lift_height"], "lift_height", "expected a number >= 0 (m)");
+  }
 
   const YAML::Node urdf_node = reader.required(root, "", "urdf");
   fs::path urdf_path = reader.string(urdf_node, "urdf");

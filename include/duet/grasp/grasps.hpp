@@ -13,7 +13,10 @@ struct GraspSettings {
   int approach_angles = 7;          ///< around a cylinder's axis
   int heights = 5;                  ///< along a cylinder's axis
   double pregrasp_distance = 0.08;  ///< backed off along the approach (TCP -x), m
-  double lift_height = 0.08;        ///< straight up after grasping, m
+  double lift_height = 0.08;        ///< straight up after grasping, m (see robot_lift_height)
+  /// Use the robot's own lift height (RobotModel::lift_height, 0.08 unless its description
+  /// says otherwise) instead of `lift_height` (extension).
+  bool robot_lift_height = true;
   // Extensions (compatible): generation and acceptance details.
   double min_height_fraction = 0.25;  ///< lowest generated grasp, fraction of the object's height
   double max_height_fraction = 0.75;  ///< highest one (above the object's bottom)
@@ -55,7 +58,8 @@ std::vector<Pose> graspFrames(const scene::Object& object, const GraspSettings& 
 /// (grasp index, then IK order). Each joint of the grasp configuration takes, of its 2 pi
 /// equivalents inside the limits, the value nearest the arm's home. A candidate's grasp
 /// configuration has no fixed collision (the object itself ignored), its pregrasp (backed off by
-/// pregrasp_distance along TCP -x) and lift (lift_height up in the world, carrying the object)
+/// pregrasp_distance along TCP -x) and lift (the lift height up in the world, carrying the
+/// object; with lift height 0 the lift configuration is the grasp configuration)
 /// configurations are on the same IK branch, and the straight joint motions pregrasp->grasp and
 /// grasp->lift follow the Cartesian lines and have no fixed collision. Removable objects hit are
 /// not checked here: they are the planner's blocking sets. `reports` (when given) gets one entry

@@ -91,6 +91,10 @@ struct RobotModel {
   std::array<ArmModel, kNumArms> arms;
   std::vector<CollisionBody> cell_bodies;  ///< link = -1, origin in the world frame
   Table table;
+  /// How far (m) a grasped object is lifted straight up (world z) before it is carried; 0 for
+  /// a robot whose tool cannot leave its plane (the planar dual arm). Optional key
+  /// `lift_height` of the robot description.
+  double lift_height = 0.08;
 
   /// Index of the arm named `name`, or -1.
   int armIndex(const std::string& name) const;
