@@ -221,7 +221,7 @@ def perturb(scene, rng, sigma):
     return s
 
 
-def search(duet, name, scene, iters, seed, sigma, planner, log):
+def search(duet, name, scene, iters, seed, sigma, planner, log, on_improve=None):
     narrative = NARRATIVES[name]
     rng = random.Random(seed)
     rc, nodes, steps = run_plan(duet, scene, planner)
@@ -234,9 +234,12 @@ def search(duet, name, scene, iters, seed, sigma, planner, log):
         rc, nodes, steps = run_plan(duet, cand, planner)
         sc, cnotes = score(narrative, rc, nodes, steps)
         if sc <= best:
-            if sc < best:
-                print(f"iter {it}: {sc} {cnotes}", file=log, flush=True)
+            improved = sc < best
             scene, best, notes = cand, sc, cnotes
+            if improved:
+                print(f"iter {it}: {sc} {cnotes}", file=log, flush=True)
+                if on_improve:
+                    on_improve(scene, best, notes)
         if best == 0:
             break
     return scene, best, notes
@@ -358,14 +361,17 @@ def main():
         for n in notes:
             print("  " + n)
         return 0
+    def write(scene, best, notes):  # best so far, so an interrupted search keeps its result
+        header = (f"# Laid out by scripts/design_scene.py (search {args.name}, seed {args.seed}); "
+                  f"score {best} against the paper's narrative.\n")
+        header += "".join(f"# differs: {n}\n" for n in notes)
+        with open(args.output, "w") as f:
+            f.write(scene_yaml(scene, header))
+
     scene = load_scene_yaml(args.start)
     scene, best, notes = search(args.duet, args.name, scene, args.iters, args.seed, args.sigma,
-                                args.planner, sys.stderr)
-    header = (f"# Laid out by scripts/design_scene.py (search {args.name}, seed {args.seed}); "
-              f"score {best} against the paper's narrative.\n")
-    header += "".join(f"# differs: {n}\n" for n in notes)
-    with open(args.output, "w") as f:
-        f.write(scene_yaml(scene, header))
+                                args.planner, sys.stderr, write)
+    write(scene, best, notes)
     print(f"score {best}; wrote {args.output}")
     return 0
 
