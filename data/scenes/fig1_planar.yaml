@@ -1,3 +1,5 @@
+# Fig. 1 of the paper (the R^2 example) on the planar dual arm: boxes 0.05 high centred on the
+# TCP plane z = 0.03 (5 mm above the plane, so a carried box clears the 2.5 mm padding).
 # Laid out by scripts/design_scene.py (search fig1_planar, seed 7); score 0.0 against the paper's narrative.
 name: fig1_planar
 robot: planar_dual
