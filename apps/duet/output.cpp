@@ -2,9 +2,11 @@
 
 #include "commands.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -130,8 +132,16 @@ void checkTargetsReachable(collision::CollisionWorld& world) {
       std::vector<grasp::GraspReport> reports;
       reachable = !grasp::graspCandidates(world, arm, target, {}, &reports).empty();
       if (!reachable) {
-        std::string first = reports.empty() ? "no grasp" : reports.front().reason;
-        why += (why.empty() ? "" : "; ") + armName(arm) + ": " + first;
+        // How many of the object's grasps failed for each reason, most frequent first.
+        std::map<std::string, int> counts;
+        for (const auto& r : reports) ++counts[r.reason.empty() ? "unreachable" : r.reason];
+        std::vector<std::pair<int, std::string>> order;
+        for (const auto& [reason, n] : counts) order.emplace_back(-n, reason);
+        std::sort(order.begin(), order.end());
+        std::string text = reports.empty() ? "no grasp" : "";
+        for (const auto& [n, reason] : order)
+          text += (text.empty() ? "" : ", ") + std::to_string(-n) + " " + reason;
+        why += (why.empty() ? "" : "; ") + armName(arm) + ": " + text;
       }
     }
     const auto& object = scene.objects.at(target);
