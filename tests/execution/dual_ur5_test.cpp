@@ -185,19 +185,20 @@ scene::Scene crossedMiddle() {
   return scene;
 }
 
-TEST(DualUr5, CrossedHoldsCannotBeCoordinatedAndTheValidatorAgrees) {
-  // Held at their lift poses, the crossed arms touch: no order avoids it. timePlan runs them
-  // one after the other and says they collide; the validator finds the same contact.
+TEST(DualUr5, CrossedGraspsAreCoordinatedAndValidate) {
+  // Crossed targets grasped in one step: each arm carries its target back home and holds it
+  // there (no longer at its lift pose, in the other's way), so an order exists. timePlan finds
+  // it and the independent validator accepts the result.
   const scene::Scene scene = crossedMiddle();
   const robot::RobotModel robot = io::loadRobot("dual_ur5");
   const Outcome r = planAndValidate(robot, scene, true);
   ASSERT_EQ(r.plan.status, task::PlanStatus::Solved) << r.plan.reason;
   ASSERT_EQ(r.timed.steps.size(), 1u) << describe(r.plan);
   const execution::TimedStep& st = r.timed.steps[0];
-  EXPECT_EQ(st.coordination, execution::Coordination::Sequential);
-  EXPECT_NE(st.note.find("even so the arms collide"), std::string::npos) << st.note;
-  EXPECT_FALSE(r.validation.valid);
-  EXPECT_TRUE(armsMeet(r.validation.first_violation)) << r.validation.first_violation;
+  EXPECT_NE(st.coordination, execution::Coordination::Sequential) << st.note;
+  EXPECT_EQ(st.note.find("even so"), std::string::npos) << st.note;
+  EXPECT_TRUE(r.validation.valid) << r.validation.first_violation;
+  expectJointLimits(robot, r.timed);
 }
 
 TEST(DualUr5, CollidingStepIsDelayedAndValidates) {
