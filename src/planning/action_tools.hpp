@@ -1,9 +1,11 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
 #include "duet/planning/action_path.hpp"
+#include "duet/planning/motion_planner.hpp"
 #include "duet/planning/planning_world.hpp"
 
 namespace duet::planning::detail {
@@ -42,6 +44,24 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
 collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
                                const JointVector& b, const collision::Attachment* attached,
                                std::uint64_t& checks);
+
+/// Started with a query: finishing a result fills its time and collision-check statistics.
+class QueryMeter {
+ public:
+  explicit QueryMeter(PlanningWorld& world)
+      : world_(world), t0_(std::chrono::steady_clock::now()), c0_(world.collisionChecks()) {}
+  MotionResult operator()(MotionResult& result) const {
+    result.stats.time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    result.stats.collision_checks = world_.collisionChecks() - c0_;
+    return result;
+  }
+
+ private:
+  PlanningWorld& world_;
+  std::chrono::steady_clock::time_point t0_;
+  std::uint64_t c0_;
+};
 
 /// Length of a polyline.
 double pathLength(const std::vector<JointVector>& points);

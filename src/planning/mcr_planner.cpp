@@ -563,14 +563,8 @@ constexpr int kCertifyRounds = 8;
 }  // namespace
 
 MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
-  const auto t0 = Clock::now();
-  const std::uint64_t c0 = world.collisionChecks();
+  const detail::QueryMeter finish(world);
   MotionResult result;
-  const auto finish = [&](MotionResult& r) -> MotionResult {
-    r.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    r.stats.collision_checks = world.collisionChecks() - c0;
-    return r;
-  };
   Roadmap& rm = roadmap(q.arm);
   ObjectCache* oc = &objectCache(q.arm, q.object, rm);
   if (oc->cands.empty()) {

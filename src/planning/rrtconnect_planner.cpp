@@ -262,14 +262,8 @@ void RrtConnectPlanner::prepare(ArmId arm) {
 }
 
 MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
-  const auto t0 = Clock::now();
-  const std::uint64_t c0 = world.collisionChecks();
+  const detail::QueryMeter finish(world);
   MotionResult result;
-  const auto finish = [&](MotionResult& r) -> MotionResult {
-    r.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    r.stats.collision_checks = world.collisionChecks() - c0;
-    return r;
-  };
   DUET_THROW_UNLESS(q.arm >= 0 && q.arm < kNumArms,
                     "rrtconnect: arm index " + std::to_string(q.arm));
   DUET_THROW_UNLESS(q.object >= 0 && q.object < world.numObjects(),
