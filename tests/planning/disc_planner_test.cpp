@@ -7,6 +7,7 @@
 
 #include "disc_world.hpp"
 #include "duet/planning/planner_factory.hpp"
+#include "result_text.hpp"
 
 namespace duet::planning {
 namespace {
@@ -56,29 +57,8 @@ void expectPathRespectsBlockingSet(DiscWorld& w, const MotionQuery& q, const Mot
   }
 }
 
-std::string serialize(const MotionResult& r) {
-  std::ostringstream out;
-  out << static_cast<int>(r.status) << ' ' << r.blocking_set.to_string() << '\n';
-  if (r.path) {
-    out << r.path->grasp_index << ' ' << r.path->release_index << '\n';
-    for (const auto& q : r.path->waypoints) {
-      for (Eigen::Index j = 0; j < q.size(); ++j) {
-        std::uint64_t bits;
-        const double v = q[j];
-        std::memcpy(&bits, &v, sizeof bits);
-        out << std::hex << bits << ' ';
-      }
-      out << '\n';
-    }
-  }
-  return out.str();
-}
-
-ObjectSet setOf(std::initializer_list<int> ids) {
-  ObjectSet s;
-  for (int i : ids) s.set(static_cast<std::size_t>(i));
-  return s;
-}
+using testing::serialize;
+using testing::setOf;
 
 /// Target O1 at (0.3, 0) inside a closed fixed ring whose single gap (towards R1) is plugged by
 /// O2; with `second_ring`, an outer ring whose gap is plugged by O3. O1 is small enough to be

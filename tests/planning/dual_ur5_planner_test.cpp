@@ -11,6 +11,7 @@
 #include "duet/grasp/grasps.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/planning/planner_factory.hpp"
+#include "result_text.hpp"
 
 namespace duet::planning {
 namespace {
@@ -114,28 +115,8 @@ void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const Motio
   expectCertifiedFree(world, q, r);
 }
 
-std::string serialize(const MotionResult& r) {
-  std::ostringstream out;
-  out << static_cast<int>(r.status) << ' ' << r.blocking_set.to_string() << '\n';
-  if (!r.path) return out.str();
-  out << r.path->grasp_index << ' ' << r.path->release_index << '\n';
-  for (const auto& q : r.path->waypoints) {
-    for (Eigen::Index j = 0; j < q.size(); ++j) {
-      std::uint64_t bits;
-      const double v = q[j];
-      std::memcpy(&bits, &v, sizeof bits);
-      out << std::hex << bits << ' ';
-    }
-    out << '\n';
-  }
-  return out.str();
-}
-
-ObjectSet setOf(std::initializer_list<int> ids) {
-  ObjectSet s;
-  for (int i : ids) s.set(static_cast<std::size_t>(i));
-  return s;
-}
+using testing::serialize;
+using testing::setOf;
 
 class DualUr5Planners : public ::testing::TestWithParam<PlannerKind> {};
 
