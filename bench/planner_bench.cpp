@@ -26,6 +26,7 @@ struct Sample {
   double time_ms;
   std::uint64_t checks;
   int set_size;  // -1: unreachable
+  std::uint64_t certification_checks;
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -96,7 +97,8 @@ int main(int argc, char** argv) {
           const int size = r.status == planning::MotionStatus::Found
                                ? static_cast<int>(r.blocking_set.count())
                                : -1;
-          samples[name].push_back({r.stats.time_s * 1e3, r.stats.collision_checks, size});
+          samples[name].push_back(
+              {r.stats.time_s * 1e3, r.stats.collision_checks, size, r.stats.certification_checks});
           by_query[std::to_string(s) + "/" + std::to_string(arm) + "/" + std::to_string(o)][name] =
               size;
         }
@@ -108,16 +110,17 @@ int main(int argc, char** argv) {
   std::printf("\n%d scenes (7-9 cylinders, generateScene seeds %llu..), %zu queries per planner\n",
               scenes, static_cast<unsigned long long>(seed0),
               samples.empty() ? std::size_t{0} : samples.begin()->second.size());
-  std::printf("%-11s %8s %8s %10s %10s %10s %12s %10s %9s %9s\n", "planner", "queries", "found",
-              "median_ms", "p90_ms", "mean_ms", "checks/query", "med_checks", "mean|SO|", "prep_s");
+  std::printf("%-11s %8s %8s %10s %10s %10s %12s %10s %9s %9s %10s\n", "planner", "queries", "found",
+              "median_ms", "p90_ms", "mean_ms", "checks/query", "med_checks", "mean|SO|", "prep_s", "cert/query");
   for (const auto& name : planners) {
     const auto& v = samples[name];
     std::vector<double> t, sizes, checks_v;
-    double checks = 0.0;
+    double checks = 0.0, cert = 0.0;
     int found = 0;
     for (const auto& x : v) {
       t.push_back(x.time_ms);
       checks += static_cast<double>(x.checks);
+      cert += static_cast<double>(x.certification_checks);
       checks_v.push_back(static_cast<double>(x.checks));
       if (x.set_size >= 0) ++found, sizes.push_back(x.set_size);
     }
@@ -126,10 +129,10 @@ int main(int argc, char** argv) {
     for (double x : sizes) mean_size += x / static_cast<double>(sizes.size());
     double build = 0.0;
     for (double b : build_s[name]) build += b / static_cast<double>(build_s[name].size());
-    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %10.0f %9.2f %9.3f\n", name.c_str(),
+    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %10.0f %9.2f %9.3f %10.0f\n", name.c_str(),
                 v.size(), found, percentile(t, 0.5), percentile(t, 0.9), mean_t,
                 checks / static_cast<double>(v.size()), percentile(checks_v, 0.5), mean_size,
-                build);
+                build, cert / static_cast<double>(v.size()));
   }
   if (samples.count("mcr") && samples.count("rrtconnect")) {
     int both = 0, mcr_le = 0, mcr_smaller = 0, only_mcr = 0, only_rrt = 0;

@@ -161,7 +161,6 @@ struct CollisionWorld::Impl {
   std::vector<Body> fixed;      // the scene's fixed objects
   std::vector<Body> removable;  // the scene's removable objects
   fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
 
   bool collide(const Body& x, const Body& y) {
     if (settings.broad_phase) {
@@ -170,6 +169,7 @@ struct CollisionWorld::Impl {
       if (detail::segmentDistanceSquared(x.a, x.b, y.a, y.b) > rr * rr) return false;
       if (x.bound.exact && y.bound.exact) return true;
     }
+    thread_local fcl::CollisionResultd result;  // one per arm thread
     result.clear();
     return fcl::collide(x.geometry.get(), x.world, y.geometry.get(), y.world, request, result) > 0;
   }
@@ -373,12 +373,23 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
 
 CollisionWorld::~CollisionWorld() = default;
 
+std::uint64_t CollisionWorld::collisionChecks() const {
+  std::uint64_t sum = 0;
+  for (const auto& c : checks_) sum += c.n.load(std::memory_order_relaxed);
+  return sum;
+}
+
+std::uint64_t CollisionWorld::collisionChecks(ArmId arm) const {
+  DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
+  return checks_[static_cast<std::size_t>(arm)].n.load(std::memory_order_relaxed);
+}
+
 const CollisionSettings& CollisionWorld::settings() const { return impl_->settings; }
 
 CheckResult CollisionWorld::checkState(ArmId arm, const JointVector& q,
                                        const Attachment* attached) {
   DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
-  ++checks_;
+  count(arm);
   impl_->pose(robot_.arms[arm], arm, q, attached);
   CheckResult out;
   out.fixed_collision = impl_->fixedCollision(arm, nullptr);
@@ -418,7 +429,7 @@ CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const 
     const double t = segments == 0 ? 0.0 : static_cast<double>(i) / segments;
     s.noalias() = a + t * (b - a);
     if (i == segments) s = b;  // exact end
-    ++checks_;
+    count(arm);
     impl_->pose(robot_.arms[arm], arm, s, attached);
     if (!out.fixed_collision) out.fixed_collision = impl_->fixedCollision(arm, nullptr);
     impl_->removableHits(arm, out.hits);
@@ -429,7 +440,7 @@ CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const 
 
 bool CollisionWorld::armsCollide(const JointVector& q1, const Attachment* attached1,
                                  const JointVector& q2, const Attachment* attached2) {
-  ++checks_;
+  count(kNumArms);
   impl_->pose(robot_.arms[0], 0, q1, attached1);
   impl_->pose(robot_.arms[1], 1, q2, attached2);
   return impl_->armsTouch();

@@ -79,9 +79,9 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
 collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
                                const JointVector& b, const collision::Attachment* attached,
                                std::uint64_t& checks) {
-  const std::uint64_t c0 = world.collisionChecks();
+  const std::uint64_t c0 = world.collisionChecks(arm);
   auto r = world.certifyMotion(arm, a, b, attached, true);
-  checks += world.collisionChecks() - c0;
+  checks += world.collisionChecks(arm) - c0;
   return r;
 }
 

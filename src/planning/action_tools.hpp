@@ -48,17 +48,19 @@ collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVecto
 /// Started with a query: finishing a result fills its time and collision-check statistics.
 class QueryMeter {
  public:
-  explicit QueryMeter(PlanningWorld& world)
-      : world_(world), t0_(std::chrono::steady_clock::now()), c0_(world.collisionChecks()) {}
+  QueryMeter(PlanningWorld& world, ArmId arm)
+      : world_(world), arm_(arm), t0_(std::chrono::steady_clock::now()),
+        c0_(world.collisionChecks(arm)) {}
   MotionResult operator()(MotionResult& result) const {
     result.stats.time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    result.stats.collision_checks = world_.collisionChecks() - c0_;
+    result.stats.collision_checks = world_.collisionChecks(arm_) - c0_;
     return result;
   }
 
  private:
   PlanningWorld& world_;
+  ArmId arm_;
   std::chrono::steady_clock::time_point t0_;
   std::uint64_t c0_;
 };

@@ -1,10 +1,12 @@
 #include "duet/planning/mcr_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -69,6 +71,7 @@ struct Roadmap {
   std::vector<int> dh_vertices;
   std::vector<int> dh_edges;
   double dh_len = 0.0;
+  std::vector<std::pair<double, int>> knn_scratch;
 };
 
 struct Conn {
@@ -120,8 +123,7 @@ struct McrPlanner::Impl {
   PlanningWorld& world;
   std::array<Roadmap, kNumArms> roadmaps;
   std::array<std::vector<ObjectCache>, kNumArms> objects;
-  McrSearcher searcher;
-  std::vector<std::pair<double, int>> knn_scratch;
+  std::array<McrSearcher, kNumArms> searchers;  // per arm: arms may be queried concurrently
 
   Impl(const PlannerSettings& s, PlanningWorld& w) : settings(s), world(w) {
     for (auto& o : objects) o.resize(static_cast<std::size_t>(w.numObjects()));
@@ -152,8 +154,9 @@ struct McrPlanner::Impl {
   }
 
   /// The k nearest vertices of q among the first `limit` (ties by index), excluding `self`.
-  const std::vector<std::pair<double, int>>& nearest(const Roadmap& rm, const JointVector& q,
+  const std::vector<std::pair<double, int>>& nearest(Roadmap& rm, const JointVector& q,
                                                      int limit, int self, int k_wanted = -1) {
+    auto& knn_scratch = rm.knn_scratch;
     knn_scratch.clear();
     for (int i = 0; i < limit; ++i) {
       if (i == self) continue;
@@ -205,7 +208,7 @@ struct McrPlanner::Impl {
     Roadmap& rm = roadmaps[static_cast<std::size_t>(arm)];
     if (rm.built) return rm;
     const auto t0 = Clock::now();
-    const std::uint64_t c0 = world.collisionChecks();
+    const std::uint64_t c0 = world.collisionChecks(arm);
     rm.rng.seed(settings.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(arm) + 1);
     const JointVector home = world.home(arm), drop = world.drop(arm);
     rm.lo = world.lowerLimits(arm);
@@ -222,7 +225,7 @@ struct McrPlanner::Impl {
       for (auto& e : rm.edges) evaluateRoadmapEdge(arm, rm, e);
     rm.built = true;
     rm.stats.build_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    rm.stats.build_collision_checks = world.collisionChecks() - c0;
+    rm.stats.build_collision_checks = world.collisionChecks(arm) - c0;
     return rm;
   }
 
@@ -501,7 +504,7 @@ struct McrPlanner::Impl {
   void ensureDropHome(ArmId arm, Roadmap& rm) {
     if (rm.dh_known) return;
     Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, {}, 0.0, &rm.q[0]};
-    const auto r = searcher.search(g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode,
+    const auto r = searchers[static_cast<std::size_t>(arm)].search(g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode,
                                    settings.max_labels);
     rm.dh_known = true;
     rm.dh_free = r.found && r.cover.none();
@@ -544,6 +547,47 @@ RoadmapStats McrPlanner::roadmapStats(ArmId arm) const {
 
 MotionResult McrPlanner::query(const MotionQuery& query) { return impl_->query(query); }
 
+std::vector<MotionResult> McrPlanner::queryAll(const std::vector<MotionQuery>& queries) {
+  std::vector<MotionResult> out(queries.size());
+  std::array<std::vector<std::size_t>, kNumArms> by_arm;
+  int arms_used = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const ArmId arm = queries[i].arm;
+    DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "mcr: arm index " + std::to_string(arm));
+    if (by_arm[static_cast<std::size_t>(arm)].empty()) ++arms_used;
+    by_arm[static_cast<std::size_t>(arm)].push_back(i);
+  }
+  if (arms_used < 2 || impl_->settings.threads < 2 || !impl_->world.concurrentArms()) {
+    for (std::size_t i = 0; i < queries.size(); ++i) out[i] = impl_->query(queries[i]);
+    return out;
+  }
+  // One thread per arm (this one takes arm 0); the first error in query order is rethrown.
+  std::array<std::exception_ptr, kNumArms> errors;
+  std::array<std::size_t, kNumArms> failed_at;
+  failed_at.fill(queries.size());
+  const auto run = [&](std::size_t arm) {
+    for (std::size_t i : by_arm[arm]) {
+      try {
+        out[i] = impl_->query(queries[i]);
+      } catch (...) {
+        errors[arm] = std::current_exception();
+        failed_at[arm] = i;
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t arm = 1; arm < kNumArms; ++arm)
+    if (!by_arm[arm].empty()) workers.emplace_back(run, arm);
+  run(0);
+  for (auto& w : workers) w.join();
+  std::size_t first = 0;
+  for (std::size_t arm = 1; arm < kNumArms; ++arm)
+    if (failed_at[arm] < failed_at[first]) first = arm;
+  if (errors[first]) std::rethrow_exception(errors[first]);
+  return out;
+}
+
 namespace {
 
 /// Where a segment of a reconstructed path comes from: the cached label, state and
@@ -563,9 +607,11 @@ constexpr int kCertifyRounds = 8;
 }  // namespace
 
 MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
-  const detail::QueryMeter finish(world);
-  MotionResult result;
+  DUET_THROW_UNLESS(q.arm >= 0 && q.arm < kNumArms, "mcr: arm index " + std::to_string(q.arm));
+  const detail::QueryMeter finish(world, q.arm);  // the first query of an arm builds its roadmap
   Roadmap& rm = roadmap(q.arm);
+  McrSearcher& searcher = searchers[static_cast<std::size_t>(q.arm)];
+  MotionResult result;
   ObjectCache* oc = &objectCache(q.arm, q.object, rm);
   if (oc->cands.empty()) {
     result.reason = "no reachable grasp";

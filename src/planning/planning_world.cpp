@@ -52,6 +52,8 @@ class CollisionPlanningWorld final : public PlanningWorld {
            ShapeType::Cylinder;
   }
   std::uint64_t collisionChecks() const override { return world_.collisionChecks(); }
+  std::uint64_t collisionChecks(ArmId arm) const override { return world_.collisionChecks(arm); }
+  bool concurrentArms() const override { return true; }  // CollisionWorld's per-arm state
 
  private:
   const robot::ArmModel& armModel(ArmId arm) const {

@@ -262,10 +262,10 @@ void RrtConnectPlanner::prepare(ArmId arm) {
 }
 
 MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
-  const detail::QueryMeter finish(world);
-  MotionResult result;
   DUET_THROW_UNLESS(q.arm >= 0 && q.arm < kNumArms,
                     "rrtconnect: arm index " + std::to_string(q.arm));
+  const detail::QueryMeter finish(world, q.arm);
+  MotionResult result;
   DUET_THROW_UNLESS(q.object >= 0 && q.object < world.numObjects(),
                     "rrtconnect: object index " + std::to_string(q.object) + " out of range");
   const auto& cands = candidatesOf(q.arm, q.object);

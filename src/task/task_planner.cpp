@@ -49,21 +49,28 @@ std::array<ArcAnswer, kNumArms> queryObject(planning::MotionPlanner& planner,
                                             std::array<ArmStats, kNumArms>& stats) {
   std::array<ArcAnswer, kNumArms> answers;
   const bool target = isTarget(problem, object);
+  std::vector<planning::MotionQuery> queries;
   for (ArmId arm = 0; arm < kNumArms; ++arm) {
-    ArcAnswer& a = answers[arm];
     auto it = problem.assign.find(object);
     if (it != problem.assign.end() && it->second != arm) {
-      a.reason = "assigned to " + armName(it->second);
+      answers[arm].reason = "assigned to " + armName(it->second);
       continue;
     }
     planning::MotionQuery query;
     query.arm = arm;
     query.object = object;
     query.kind = target ? ActionKind::Grasp : ActionKind::Remove;
-    const auto t0 = std::chrono::steady_clock::now();
-    const planning::MotionResult result = planner.query(query);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    queries.push_back(query);
+  }
+  // Both arms' queries at once: a planner may answer them concurrently.
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<planning::MotionResult> results = planner.queryAll(queries);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const ArmId arm = queries[i].arm;
+    const planning::MotionResult& result = results.at(i);
+    ArcAnswer& a = answers[arm];
     ArmStats& s = stats[arm];
     ++s.queries;
     s.paths_computed += result.stats.paths_computed;

@@ -231,6 +231,39 @@ TEST_P(DualUr5Planners, SameSceneSameSeedSameAnswersByteForByte) {
   }
 }
 
+/// queryAll may answer the two arms on two threads: the answers and each arm's check counts
+/// equal those of the same queries asked one by one on the caller's thread.
+TEST_P(DualUr5Planners, QueryAllEqualsSequentialQueries) {
+  const scene::Scene scene = ringWithGap();
+  std::vector<MotionQuery> queries;
+  for (ObjectId o : {0, 4, 1})
+    for (ArmId arm = 0; arm < kNumArms; ++arm)
+      queries.push_back({arm, o, o == 0 ? ActionKind::Grasp : ActionKind::Remove, {}});
+  std::string sequential, batched;
+  std::array<std::uint64_t, kNumArms> seq_checks{}, batch_checks{};
+  {
+    collision::CollisionWorld world(dualUr5(), scene);
+    auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
+    for (const auto& q : queries) sequential += serialize(planner->query(q));
+    for (ArmId arm = 0; arm < kNumArms; ++arm) seq_checks[arm] = world.collisionChecks(arm);
+  }
+  {
+    collision::CollisionWorld world(dualUr5(), scene);
+    PlannerSettings settings = settingsFor(GetParam());
+    settings.threads = 2;
+    auto planner = makeMotionPlanner(settings, world);
+    const auto results = planner->queryAll(queries);
+    ASSERT_EQ(results.size(), queries.size());
+    for (const auto& r : results) batched += serialize(r);
+    for (ArmId arm = 0; arm < kNumArms; ++arm) batch_checks[arm] = world.collisionChecks(arm);
+    EXPECT_EQ(world.collisionChecks(), batch_checks[0] + batch_checks[1]);
+  }
+  EXPECT_EQ(batched, sequential);
+  EXPECT_EQ(batch_checks, seq_checks);
+  EXPECT_GT(seq_checks[0], 0u);
+  EXPECT_GT(seq_checks[1], 0u);
+}
+
 /// Every answer (both arms, every object, both kinds) on two scenes certifies free once its
 /// blocking set is gone.
 TEST_P(DualUr5Planners, EveryPathCertifiesFreeWithItsBlockingSetGone) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -49,8 +51,10 @@ struct CollisionSettings {
 
 /// FCL-backed collision queries for one arm at a time (and arm against arm), over the initial
 /// scene. Owns FCL's footguns: transforms and bounding boxes are refreshed before each query,
-/// results cleared, and collision checks counted per instance. Not thread-safe: give each
-/// thread its own instance (the RobotModel and Scene are shared, read-only).
+/// results cleared, and collision checks counted per instance and arm. Calls for different arms
+/// (checkState, checkMotion, certifyMotion, describeFixedCollision) may run concurrently, one
+/// thread per arm; armsCollide must run alone. Beyond that give each thread its own instance
+/// (the RobotModel and Scene are shared, read-only).
 class CollisionWorld {
  public:
   /// Builds the collision geometry once. @throws duet::Error on a non-positive shape size or
@@ -85,8 +89,10 @@ class CollisionWorld {
   bool armsCollide(const JointVector& q1, const Attachment* attached1, const JointVector& q2,
                    const Attachment* attached2);
 
-  /// Collision checks (one per configuration tested) made by this instance.
-  std::uint64_t collisionChecks() const { return checks_; }
+  /// Collision checks (one per configuration tested) made by this instance: in all, and for
+  /// arm `arm` alone (armsCollide counts for neither arm).
+  std::uint64_t collisionChecks() const;
+  std::uint64_t collisionChecks(ArmId arm) const;
 
   /// Diagnostics (not counted as a check): what the first fixed collision of arm `arm` at `q`
   /// is, e.g. "table", "cell body 'mount'", "fixed object 'post'", "self 'a' 'b'",
@@ -100,11 +106,20 @@ class CollisionWorld {
   CheckResult sampleMotion(ArmId arm, const JointVector& a, const JointVector& b, double steps,
                            const Attachment* attached, bool stop_on_fixed);
 
+  void count(int slot) {
+    checks_[static_cast<std::size_t>(slot)].n.fetch_add(1, std::memory_order_relaxed);
+  }
+
   struct Impl;
   const robot::RobotModel& robot_;
   const scene::Scene& scene_;
   std::unique_ptr<Impl> impl_;
-  std::uint64_t checks_ = 0;
+  /// Per arm, then armsCollide; each slot written by one thread at a time, on its own cache
+  /// line (no false sharing between the arms' threads).
+  struct alignas(64) Counter {
+    std::atomic<std::uint64_t> n{0};
+  };
+  std::array<Counter, kNumArms + 1> checks_{};
 };
 
 }  // namespace duet::collision

@@ -43,6 +43,9 @@ class McrPlanner final : public MotionPlanner {
   ~McrPlanner() override;
 
   MotionResult query(const MotionQuery& query) override;
+  /// Queries of different arms run concurrently (settings.threads, one arm per thread); each
+  /// arm's queries run in their order, so the answers equal sequential ones.
+  std::vector<MotionResult> queryAll(const std::vector<MotionQuery>& queries) override;
   int numObjects() const override;
   std::string objectName(ObjectId object) const override;
   std::string name() const override { return "mcr"; }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "duet/planning/action_path.hpp"
 
@@ -47,6 +48,14 @@ class MotionPlanner {
  public:
   virtual ~MotionPlanner() = default;
   virtual MotionResult query(const MotionQuery& query) = 0;
+  /// The answers to `queries`, in order. An implementation may answer queries for different
+  /// arms concurrently (mcr does, one thread per arm); the answers are the same either way.
+  virtual std::vector<MotionResult> queryAll(const std::vector<MotionQuery>& queries) {
+    std::vector<MotionResult> out;
+    out.reserve(queries.size());
+    for (const auto& q : queries) out.push_back(query(q));
+    return out;
+  }
   /// Number of removable objects and their names (for graphs and messages).
   virtual int numObjects() const = 0;
   virtual std::string objectName(ObjectId object) const = 0;

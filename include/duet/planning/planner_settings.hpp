@@ -45,6 +45,9 @@ struct PlannerSettings {
   /// Check every roadmap edge against fixed geometry when the roadmap is built (true), or
   /// lazily when a search first needs it (false). Labels are cached either way.
   bool eager_edges = true;
+  /// MotionPlanner::queryAll answers the arms' queries on this many threads (one arm each)
+  /// when the world allows it (PlanningWorld::concurrentArms); 1: on the caller's thread.
+  int threads = 2;
   std::size_t max_labels = 2'000'000;  ///< exact search falls back to greedy beyond this
 
   // --- rrtconnect ---

@@ -46,8 +46,11 @@ class PlanningWorld {
   /// attachments that differ only by a rotation about that axis then collide alike, so the
   /// planners share their cached carry labels.
   virtual bool symmetricAboutZ(ObjectId /*object*/) const { return false; }
-  /// Configurations checked so far (monotone).
+  /// Configurations checked so far (monotone): in all, and by calls for `arm`.
   virtual std::uint64_t collisionChecks() const = 0;
+  virtual std::uint64_t collisionChecks(ArmId /*arm*/) const { return collisionChecks(); }
+  /// True when calls for different arms may run concurrently (one thread per arm).
+  virtual bool concurrentArms() const { return false; }
 };
 
 /// Adapts `world` (and graspCandidates with `grasp_settings`); `world` must outlive the result.
