@@ -2,7 +2,8 @@
 // scenes: two UR5 arms, 7-9 cylinders (targets O1, O2 and obstacles near them) generated with
 // io::generateScene. Every (arm, object) pair is queried once with nothing gone, as the task
 // graph does: a grasp for targets, a removal otherwise. Prints a table; options:
-//   planner_bench [--scenes N] [--seed S] [--planners mcr,rrtconnect]
+//   planner_bench [--scenes N] [--seed S] [--planners mcr,rrtconnect] [--roadmap-size N]
+//                 [--k K] [--range RAD] [--resolution RAD] [--k-grasp K] [--shortcut 0|1]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -40,7 +41,8 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   int scenes = 10;
-  int k_grasp = planning::PlannerSettings{}.k_grasp_neighbors;
+  planning::PlannerSettings base;  // mcr's roadmap settings can be overridden below
+  int k_grasp = base.k_grasp_neighbors;
   bool shortcut = true;
   std::uint64_t seed0 = 1;
   std::vector<std::string> planners{"mcr", "rrtconnect"};
@@ -48,6 +50,10 @@ int main(int argc, char** argv) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--scenes") scenes = std::atoi(value.c_str());
     if (key == "--k-grasp") k_grasp = std::atoi(value.c_str());
+    if (key == "--roadmap-size") base.roadmap_size = std::atoi(value.c_str());
+    if (key == "--k") base.k_neighbors = std::atoi(value.c_str());
+    if (key == "--range") base.sample_half_range = std::atof(value.c_str());
+    if (key == "--resolution") base.resolution = std::atof(value.c_str());
     if (key == "--shortcut") shortcut = value != "0";
     if (key == "--seed") seed0 = std::strtoull(value.c_str(), nullptr, 10);
     if (key == "--planners") {
@@ -71,7 +77,7 @@ int main(int argc, char** argv) {
     scene::Scene scene = io::generateScene(gs);
     for (const auto& name : planners) {
       collision::CollisionWorld world(robot, scene);
-      planning::PlannerSettings ps;
+      planning::PlannerSettings ps = base;
       ps.kind = planning::parsePlannerKind(name);
       ps.seed = gs.seed;
       ps.k_grasp_neighbors = k_grasp;

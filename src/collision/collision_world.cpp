@@ -5,7 +5,9 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -73,30 +75,38 @@ bool containsTable(const std::string& name) {
   return lower.find("table") != std::string::npos;
 }
 
-/// Per joint j, a bound on the distance from joint j's axis of any point of the bodies it
-/// moves, of the TCP and of an object of extent `carried` held at the TCP: the sum of the chain
-/// offsets after j plus the farthest body (or TCP + object) from the last joint's frame.
-std::vector<double> leverArms(const robot::ArmModel& model, double carried) {
-  const int dof = model.dof();
-  std::vector<double> after(static_cast<std::size_t>(dof) + 1, 0.0);
-  for (int j = dof - 1; j >= 0; --j)
-    after[j] = after[j + 1] + (j + 1 < dof ? model.joints[j + 1].origin.translation().norm() : 0.0);
-  // Farthest point of a body, measured from the frame of the joint moving it, plus the chain
-  // from that joint to the last one (a conservative but simple bound).
-  double tail = 0.0;
-  for (const auto& b : model.bodies) {
-    const auto& link = model.links[b.link];
-    const double reach = link.offset.translation().norm() + b.origin.translation().norm() +
-                         0.5 * b.shape.dims.norm() + b.shape.dims.x();
-    tail = std::max(tail, reach);
-  }
-  if (model.tip >= 0) {
-    const auto& tip = model.links[model.tip];
-    tail = std::max(
-        tail, tip.offset.translation().norm() + model.tip_to_tcp.translation().norm() + carried);
-  }
-  std::vector<double> lever(static_cast<std::size_t>(dof));
-  for (int j = 0; j < dof; ++j) lever[j] = after[j] + tail;
+/// Joint j's chain to link frame k's joint: the sum of the joint offsets after j up to k.
+double chainLength(const robot::ArmModel& model, int j, int k) {
+  double len = 0.0;
+  for (int i = j + 1; i <= k; ++i)
+    len += model.joints[static_cast<std::size_t>(i)].origin.translation().norm();
+  return len;
+}
+
+/// Per joint j, a bound on the distance from joint j's axis of any point of `body` (0 for the
+/// joints that do not move it): the chain from joint j to the body's link, plus the body's
+/// offsets and extent. Configuration independent, so a motion changing joint j by dq moves no
+/// point of the body more than lever[j] * |dq|.
+std::vector<double> bodyLever(const robot::ArmModel& model, const robot::CollisionBody& body) {
+  std::vector<double> lever(static_cast<std::size_t>(model.dof()), 0.0);
+  const auto& link = model.links[static_cast<std::size_t>(body.link)];
+  for (int j = 0; j <= link.joint && j < model.dof(); ++j)
+    lever[static_cast<std::size_t>(j)] = chainLength(model, j, link.joint) +
+                                         link.offset.translation().norm() +
+                                         body.origin.translation().norm() +
+                                         detail::shapeExtent(body.shape);
+  return lever;
+}
+
+/// As bodyLever for the TCP point (a carried object adds its offset and extent to each).
+std::vector<double> tcpLever(const robot::ArmModel& model) {
+  std::vector<double> lever(static_cast<std::size_t>(model.dof()), 0.0);
+  if (model.tip < 0) return lever;
+  const auto& tip = model.links[static_cast<std::size_t>(model.tip)];
+  for (int j = 0; j <= tip.joint && j < model.dof(); ++j)
+    lever[static_cast<std::size_t>(j)] = chainLength(model, j, tip.joint) +
+                                         tip.offset.translation().norm() +
+                                         model.tip_to_tcp.translation().norm();
   return lever;
 }
 
@@ -110,17 +120,39 @@ struct Body {
   int link = -1;                   // index into the arm's links; -1: static (world)
   Pose origin = Pose::Identity();  // link <- shape (world <- shape when static)
   detail::BoundingCapsule bound;   // in the shape frame
+  Eigen::Vector3d link_a = Eigen::Vector3d::Zero(), link_b = Eigen::Vector3d::Zero();  // in link
   // Current world placement (static bodies: set once).
-  Pose world = Pose::Identity();
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   Aabb box;
 
   void place(const Pose& world_T_shape) noexcept {
-    world = world_T_shape;
-    a = world * bound.a;
-    b = world * bound.b;
-    box = detail::shapeAabb(shape, world);
+    world_ = world_T_shape;
+    stale_ = nullptr;
+    a = world_ * bound.a;
+    b = world_ * bound.b;
+    box = detail::shapeAabb(shape, world_);
   }
+  /// Placed on a link at `world_T_link` (which must stay valid until the next placement):
+  /// capsules and spheres need only their segment and box, so their pose waits until asked.
+  void placeOn(const Pose& world_T_link) noexcept {
+    if (!bound.exact) return place(world_T_link * origin);
+    stale_ = &world_T_link;
+    a = world_T_link * link_a;
+    b = world_T_link * link_b;
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(bound.radius);
+    box = {a.cwiseMin(b) - r, a.cwiseMax(b) + r};
+  }
+  const Pose& world() const noexcept {
+    if (stale_) {
+      world_ = *stale_ * origin;
+      stale_ = nullptr;
+    }
+    return world_;
+  }
+
+ private:
+  mutable Pose world_ = Pose::Identity();
+  mutable const Pose* stale_ = nullptr;  // link pose to compute world_ from, when pending
 };
 
 Body makeBody(std::string name, const Shape& shape, double shrink, int link, const Pose& origin) {
@@ -132,6 +164,8 @@ Body makeBody(std::string name, const Shape& shape, double shrink, int link, con
   body.link = link;
   body.origin = origin;
   body.bound = detail::boundingCapsule(body.shape);
+  body.link_a = origin * body.bound.a;
+  body.link_b = origin * body.bound.b;
   body.place(origin);
   return body;
 }
@@ -149,7 +183,26 @@ struct ArmData {
   Aabb box;                  // of every body (and the carried object)
   std::vector<Body> parked;  // the other arm's bodies at its home (other_arm_at_home)
   Aabb parked_box;
-  std::vector<double> lever;  // per joint: bound on any body point's distance from its axis
+  std::vector<std::vector<double>> lever;  // per body, per joint (bodyLever)
+  std::vector<double> tcp_lever;              // per joint (tcpLever)
+  std::vector<int> body_joint;                // per body: the last joint moving it (-1: none)
+  /// Bodies moved by the same joints (rigid together, e.g. the hand), with their joint box:
+  /// one box test rejects the whole group.
+  struct Group {
+    Aabb box;
+    std::vector<int> members;
+  };
+  std::vector<Group> groups;
+  std::vector<int> group_of;  // per body
+  struct SelfGroup {
+    int i, group;
+    std::vector<int> js;  // the bodies of `group` body i is checked against
+  };
+  std::vector<SelfGroup> self_groups;  // self_pairs grouped by (i, group of j)
+  std::vector<double> sweep;                  // per body: displacement bound of the motion
+  double carried_sweep = 0.0;
+  std::vector<double> self_sweep;     // per self pair: bound on the bodies' relative displacement
+  std::vector<double> carried_rel;    // per body: the carried object's, relative to the body
 };
 
 struct CollisionWorld::Impl {
@@ -161,6 +214,9 @@ struct CollisionWorld::Impl {
   std::vector<Body> fixed;      // the scene's fixed objects
   std::vector<Body> removable;  // the scene's removable objects
   fcl::CollisionRequestd request;
+  fcl::DistanceRequestd distance_request;
+  /// FCL's GJK distance is trusted to this much (m): certifyMotion subtracts it.
+  static constexpr double kDistanceSlack = 1e-5;
 
   bool collide(const Body& x, const Body& y) {
     if (settings.broad_phase) {
@@ -171,7 +227,7 @@ struct CollisionWorld::Impl {
     }
     thread_local fcl::CollisionResultd result;  // one per arm thread
     result.clear();
-    return fcl::collide(x.geometry.get(), x.world, y.geometry.get(), y.world, request, result) > 0;
+    return fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, result) > 0;
   }
 
   void pose(const robot::ArmModel& model, ArmId arm, const JointVector& q,
@@ -183,10 +239,13 @@ struct CollisionWorld::Impl {
                                                    std::to_string(q.size()));
     robot::forwardKinematics(model, q.data(), d.link_poses.data());
     d.box = Aabb{};
-    for (Body& body : d.bodies) {
-      body.place(d.link_poses[body.link] * body.origin);
-      d.box.extend(body.box);
+    for (auto& g : d.groups) g.box = Aabb{};
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+      Body& body = d.bodies[i];
+      body.placeOn(d.link_poses[body.link]);
+      d.groups[d.group_of[i]].box.extend(body.box);
     }
+    for (const auto& g : d.groups) d.box.extend(g.box);
     d.carried = nullptr;
     d.carried_id = -1;
     if (attached) {
@@ -213,31 +272,46 @@ struct CollisionWorld::Impl {
     const auto cellName = [&](int c) {
       return c == table ? std::string("table") : "cell body '" + cells[c].name + "'";
     };
-    for (int i = 0; i < static_cast<int>(d.bodies.size()); ++i) {
-      const Body& body = d.bodies[i];
-      for (int c = 0; c < n_cells; ++c)
-        if (!d.cell_excluded[i * n_cells + c] && collide(body, cells[c]))
-          return describe("'" + body.name + "' vs " + cellName(c));
-      for (const Body& f : fixed)
-        if (collide(body, f))
-          return describe("'" + body.name + "' vs fixed object '" + f.name + "'");
+    const bool bp = settings.broad_phase;  // group boxes are broad phase too
+    for (const auto& g : d.groups) {
+      for (int c = 0; c < n_cells; ++c) {
+        if (bp && !g.box.overlaps(cells[c].box)) continue;
+        for (int i : g.members)
+          if (!d.cell_excluded[i * n_cells + c] && collide(d.bodies[i], cells[c]))
+            return describe("'" + d.bodies[i].name + "' vs " + cellName(c));
+      }
+      for (const Body& f : fixed) {
+        if (bp && !g.box.overlaps(f.box)) continue;
+        for (int i : g.members)
+          if (collide(d.bodies[i], f))
+            return describe("'" + d.bodies[i].name + "' vs fixed object '" + f.name + "'");
+      }
     }
-    if (!d.parked.empty() && (!settings.broad_phase || d.box.overlaps(d.parked_box))) {
+    if (!d.parked.empty() && (!bp || d.box.overlaps(d.parked_box))) {
       const auto parkedHit = [&](const Body& x) -> const Body* {
+        if (bp && !x.box.overlaps(d.parked_box)) return nullptr;
         for (const Body& p : d.parked)
           if (collide(x, p)) return &p;
         return nullptr;
       };
-      for (const Body& body : d.bodies)
-        if (const Body* p = parkedHit(body))
-          return describe("'" + body.name + "' vs the other arm at home ('" + p->name + "')");
+      for (const auto& g : d.groups) {
+        if (bp && !g.box.overlaps(d.parked_box)) continue;
+        for (int i : g.members)
+          if (const Body* p = parkedHit(d.bodies[i]))
+            return describe("'" + d.bodies[i].name + "' vs the other arm at home ('" + p->name +
+                            "')");
+      }
       if (d.carried)
         if (const Body* p = parkedHit(*d.carried))
           return describe("carried object vs the other arm at home ('" + p->name + "')");
     }
-    for (const auto& [i, j] : d.self_pairs)
-      if (collide(d.bodies[i], d.bodies[j]))
-        return describe("self '" + d.bodies[i].name + "' vs '" + d.bodies[j].name + "'");
+    for (const auto& sg : d.self_groups) {
+      const Body& x = d.bodies[sg.i];
+      if (bp && !x.box.overlaps(d.groups[sg.group].box)) continue;
+      for (int j : sg.js)
+        if (collide(x, d.bodies[j]))
+          return describe("self '" + x.name + "' vs '" + d.bodies[j].name + "'");
+    }
     if (d.carried) {
       const Body& c = *d.carried;
       for (int k = 0; k < n_cells; ++k)
@@ -259,9 +333,97 @@ struct CollisionWorld::Impl {
       const Body& obj = removable[o];
       if (settings.broad_phase && !d.box.overlaps(obj.box)) continue;
       bool hit = d.carried && collide(*d.carried, obj);
-      for (std::size_t i = 0; !hit && i < d.bodies.size(); ++i) hit = collide(d.bodies[i], obj);
+      for (std::size_t g = 0; !hit && g < d.groups.size(); ++g) {
+        if (settings.broad_phase && !d.groups[g].box.overlaps(obj.box)) continue;
+        for (int i : d.groups[g].members)
+          if ((hit = collide(d.bodies[i], obj))) break;
+      }
       if (hit) hits.set(o);
     }
+  }
+
+  // ---- conservative advancement (certifyMotion) ----
+
+  /// A lower bound on the distance of x and y, refined with cheap bounds until it reaches
+  /// `enough`; -1 when they are within settings.certify_margin of each other (then FCL's exact
+  /// distance decides).
+  double clearance(const Body& x, const Body& y, double enough) {
+    const double margin = settings.certify_margin;
+    enough = std::max(enough, margin);
+    double lb = detail::aabbGap(x.box, y.box);
+    if (lb > enough) return lb;
+    const double rr = x.bound.radius + y.bound.radius;
+    lb = std::max(lb, std::sqrt(detail::segmentDistanceSquared(x.a, x.b, y.a, y.b)) - rr);
+    if (lb > enough) return lb;
+    if (x.bound.exact && y.bound.exact) return lb > margin ? lb : -1.0;  // lb is exact
+    lb = std::max({lb, detail::faceSeparation(x.shape, x.world(), y.a, y.b, y.bound.radius),
+                   detail::faceSeparation(y.shape, y.world(), x.a, x.b, x.bound.radius)});
+    if (lb > margin) return lb;  // FCL only to decide a contact, not for a longer step
+    thread_local fcl::CollisionResultd contact;
+    contact.clear();
+    if (fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, contact) > 0)
+      return -1.0;
+    thread_local fcl::DistanceResultd dist;
+    dist.clear();
+    fcl::distance(x.geometry.get(), x.world(), y.geometry.get(), y.world(), distance_request, dist);
+    const double d = dist.min_distance - kDistanceSlack;
+    return d > margin ? std::max(lb, d) : -1.0;
+  }
+
+  /// At the posed configuration of a motion with the sweeps in `d`: adds the removable objects
+  /// within the margin to `out.hits` and sets out.fixed_collision (fixed geometry is skipped
+  /// once it is set); returns how far (in motion parameter, at most `limit`) the motion can
+  /// advance before anything not yet reported could be touched.
+  double advance(ArmId arm, CheckResult& out, double limit) {
+    ArmData& d = arms[arm];
+    double step = limit;
+    double d_max = d.carried ? d.carried_sweep : 0.0;
+    for (double w : d.sweep) d_max = std::max(d_max, w);
+    // One pair: contact, or a step bound from its clearance (sweep: the pair's relative one).
+    const auto pair = [&](const Body& x, const Body& y, double sweep) {
+      const double c = clearance(x, y, step * sweep);
+      if (c < 0.0) return true;
+      if (sweep > 0.0) step = std::min(step, c / sweep);
+      return false;
+    };
+    // A static obstacle against every body (and the carried object); true on contact.
+    const auto obstacle = [&](const Body& y, const Body* for_carried, const char* excluded,
+                              int n_cells) {
+      const double g = detail::aabbGap(d.box, y.box);
+      if (g > settings.certify_margin && g >= step * d_max) return false;
+      for (std::size_t i = 0; i < d.bodies.size(); ++i)
+        if (!(excluded && excluded[i * static_cast<std::size_t>(n_cells)]) &&
+            pair(d.bodies[i], y, d.sweep[i]))
+          return true;
+      return d.carried && pair(*d.carried, for_carried ? *for_carried : y, d.carried_sweep);
+    };
+    if (!out.fixed_collision) {
+      const int n_cells = static_cast<int>(cells.size());
+      bool fixed = false;
+      for (int c = 0; c < n_cells && !fixed; ++c)
+        fixed = obstacle(cells[c], c == table ? &exact_table : nullptr,
+                         d.cell_excluded.data() + c, n_cells);
+      for (std::size_t f = 0; f < this->fixed.size() && !fixed; ++f)
+        fixed = obstacle(this->fixed[f], nullptr, nullptr, 0);
+      // The parked arm as a whole first: it is rarely near.
+      const double parked_gap = d.parked.empty() ? 1e300 : detail::aabbGap(d.box, d.parked_box);
+      if (parked_gap <= settings.certify_margin || parked_gap < step * d_max)
+        for (std::size_t p = 0; p < d.parked.size() && !fixed; ++p)
+          fixed = obstacle(d.parked[p], nullptr, nullptr, 0);
+      for (std::size_t k = 0; k < d.self_pairs.size() && !fixed; ++k) {
+        const auto [i, j] = d.self_pairs[k];
+        fixed = pair(d.bodies[i], d.bodies[j], d.self_sweep[k]);
+      }
+      if (d.carried)
+        for (std::size_t i = 0; i < d.bodies.size() && !fixed; ++i)
+          if (!d.holds[i]) fixed = pair(*d.carried, d.bodies[i], d.carried_rel[i]);
+      out.fixed_collision = fixed;
+    }
+    for (int o = 0; o < static_cast<int>(removable.size()); ++o) {
+      if (o == d.carried_id || out.hits.test(o)) continue;
+      if (obstacle(removable[o], nullptr, nullptr, 0)) out.hits.set(o);
+    }
+    return step;
   }
 
   bool armsTouch() {
@@ -297,9 +459,10 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
   m.request.num_max_contacts = 1;
   m.request.enable_contact = false;
   m.request.gjk_solver_type = fcl::GST_LIBCCD;
+  m.distance_request.gjk_solver_type = fcl::GST_LIBCCD;
 
-  DUET_THROW_UNLESS(settings.padding >= 0.0 && settings.max_displacement > 0.0,
-                    "collision world: padding must be non-negative, max_displacement positive");
+  DUET_THROW_UNLESS(settings.padding >= 0.0 && settings.certify_margin > 0.0,
+                    "collision world: padding must be non-negative, certify_margin positive");
   const double pad = -settings.padding;  // makeBody shrinks; a negative shrink inflates
   for (const auto& c : robot.cell_bodies) {
     if (m.table < 0 && containsTable(c.name)) {
@@ -349,12 +512,31 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
                         "collision world: arm " + model.name + ": self pair out of range");
       d.self_pairs.emplace_back(i, j);
     }
-    double carried_extent = 0.0;
-    for (const auto& o : scene.objects) {
+    for (const auto& o : scene.objects)
       d.carried_bodies.push_back(makeBody(o.id, o.shape, settings.attached_tolerance, -1, o.pose));
-      carried_extent = std::max(carried_extent, 0.5 * o.shape.dims.norm() + o.shape.dims.x());
+    for (const auto& b : model.bodies) {
+      d.lever.push_back(bodyLever(model, b));
+      d.body_joint.push_back(model.links[static_cast<std::size_t>(b.link)].joint);
     }
-    d.lever = leverArms(model, carried_extent);
+    d.tcp_lever = tcpLever(model);
+    for (int i = 0; i < n_bodies; ++i) {
+      std::size_t g = 0;
+      while (g < d.groups.size() && d.body_joint[d.groups[g].members.front()] != d.body_joint[i])
+        ++g;
+      if (g == d.groups.size()) d.groups.push_back({});
+      d.groups[g].members.push_back(i);
+      d.group_of.push_back(static_cast<int>(g));
+    }
+    for (const auto& [i, j] : d.self_pairs) {
+      const int g = d.group_of[j];
+      auto it = std::find_if(d.self_groups.begin(), d.self_groups.end(),
+                             [&](const auto& sg) { return sg.i == i && sg.group == g; });
+      if (it == d.self_groups.end()) it = d.self_groups.insert(d.self_groups.end(), {i, g, {}});
+      it->js.push_back(j);
+    }
+    d.sweep.assign(d.bodies.size(), 0.0);
+    d.carried_rel.assign(d.bodies.size(), 0.0);
+    d.self_sweep.assign(d.self_pairs.size(), 0.0);
   }
   if (settings.other_arm_at_home) {
     for (int a = 0; a < kNumArms; ++a) {
@@ -411,11 +593,52 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
                                           const Attachment* attached, bool stop_on_fixed) {
   DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
   DUET_THROW_UNLESS(a.size() == b.size(), "collision world: motion ends differ in size");
-  const auto& lever = impl_->arms[arm].lever;
-  double sweep = 0.0;  // bound on any body point's displacement along the motion
-  for (Eigen::Index j = 0; j < a.size() && j < static_cast<Eigen::Index>(lever.size()); ++j)
-    sweep += std::abs(b[j] - a[j]) * lever[static_cast<std::size_t>(j)];
-  return sampleMotion(arm, a, b, sweep / impl_->settings.max_displacement, attached, stop_on_fixed);
+  const robot::ArmModel& model = robot_.arms[arm];
+  DUET_THROW_UNLESS(a.size() == model.dof(), "collision world: arm " + model.name + ": expected " +
+                                                 std::to_string(model.dof()) +
+                                                 " joint values, got " + std::to_string(a.size()));
+  ArmData& d = impl_->arms[arm];
+  // Displacement bounds of the whole motion (t from 0 to 1), per body and for the carried
+  // object (its lever: the TCP's plus its offset from the TCP and its extent).
+  double carried_extra = 0.0;
+  if (attached && attached->object >= 0 &&
+      attached->object < static_cast<int>(impl_->removable.size()))
+    carried_extra = attached->tcp_T_object.translation().norm() +
+                    detail::shapeExtent(d.carried_bodies[attached->object].shape);
+  // Two bodies of the arm move relative to each other only through the joints after the last
+  // joint they share, so their relative displacement sums only those joints' levers.
+  std::fill(d.sweep.begin(), d.sweep.end(), 0.0);
+  std::fill(d.carried_rel.begin(), d.carried_rel.end(), 0.0);
+  std::fill(d.self_sweep.begin(), d.self_sweep.end(), 0.0);
+  d.carried_sweep = 0.0;
+  for (Eigen::Index j = 0; j < a.size(); ++j) {
+    const double dq = std::abs(b[j] - a[j]);
+    if (dq == 0.0) continue;
+    const auto jj = static_cast<std::size_t>(j);
+    const double carried = (d.tcp_lever[jj] + carried_extra) * dq;
+    d.carried_sweep += carried;
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+      d.sweep[i] += d.lever[i][jj] * dq;
+      if (d.body_joint[i] < j) d.carried_rel[i] += carried + d.lever[i][jj] * dq;
+    }
+    for (std::size_t k = 0; k < d.self_pairs.size(); ++k) {
+      const auto [p, q] = d.self_pairs[k];
+      if (std::min(d.body_joint[p], d.body_joint[q]) < j)
+        d.self_sweep[k] += (d.lever[p][jj] + d.lever[q][jj]) * dq;
+    }
+  }
+  CheckResult out;
+  JointVector& s = d.sample;
+  for (double t = 0.0;;) {
+    s.noalias() = a + t * (b - a);
+    if (t >= 1.0) s = b;  // exact end
+    count(arm);
+    impl_->pose(model, arm, s, attached);
+    const double step = impl_->advance(arm, out, 1.0 - t);
+    if ((out.fixed_collision && stop_on_fixed) || t >= 1.0) break;
+    t = std::min(1.0, t + step);
+  }
+  return out;
 }
 
 CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const JointVector& b,

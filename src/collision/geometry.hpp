@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 #include "duet/core/shape.hpp"
 #include "duet/core/types.hpp"
@@ -124,6 +125,47 @@ inline double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vec
     }
   }
   return (p1 + s * d1 - (p2 + t * d2)).squaredNorm();
+}
+
+
+/// Distance from the shape frame's origin to the farthest point of `shape`.
+inline double shapeExtent(const Shape& shape) noexcept {
+  switch (shape.type) {
+    case ShapeType::Box:
+      return 0.5 * shape.dims.norm();
+    case ShapeType::Cylinder:
+      return std::hypot(shape.dims.x(), 0.5 * shape.dims.y());
+    case ShapeType::Capsule:
+      return 0.5 * shape.dims.y() + shape.dims.x();
+    case ShapeType::Sphere:
+    default:
+      return shape.dims.x();
+  }
+}
+
+/// Gap between two boxes: a lower bound on the distance between anything inside them.
+inline double aabbGap(const Aabb& x, const Aabb& y) noexcept {
+  return (x.lo - y.hi).cwiseMax(y.lo - x.hi).cwiseMax(0.0).norm();
+}
+
+/// Lower bound on the distance from a shape with flat faces (a box's six, a cylinder's two
+/// caps), placed at `pose`, to the capsule a-b of radius r: the largest separation of the
+/// capsule from one of the face planes. -infinity for shapes without faces.
+inline double faceSeparation(const Shape& shape, const Pose& pose, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, double r) noexcept {
+  double best = -1e300;
+  const auto axis = [&](int k, double half) {
+    const Eigen::Vector3d n = pose.linear().col(k);
+    const double c = n.dot(pose.translation());
+    const double pa = n.dot(a) - c, pb = n.dot(b) - c;
+    best = std::max({best, std::min(pa, pb) - half - r, -std::max(pa, pb) - half - r});
+  };
+  if (shape.type == ShapeType::Box) {
+    for (int k = 0; k < 3; ++k) axis(k, 0.5 * shape.dims[k]);
+  } else if (shape.type == ShapeType::Cylinder) {
+    axis(2, 0.5 * shape.dims.y());
+  }
+  return best;
 }
 
 }  // namespace duet::collision::detail

@@ -16,7 +16,8 @@ constexpr double kLimitSlack = 1e-9;
 /// frame <- frame * Rot(axis, angle), with a fast path for the +-z axis (every UR joint).
 inline void rotateAbout(Pose& frame, const Eigen::Vector3d& axis, double angle) noexcept {
   if (axis.x() == 0.0 && axis.y() == 0.0) {
-    const double s = std::sin(axis.z() > 0 ? angle : -angle), c = std::cos(angle);
+    double s, c;
+    ::sincos(axis.z() > 0 ? angle : -angle, &s, &c);  // cos is even: the same for -angle
     auto m = frame.matrix().block<3, 2>(0, 0);
     const Eigen::Vector3d x = m.col(0), y = m.col(1);
     m.col(0) = c * x + s * y;

@@ -7,6 +7,7 @@
 
 #include "collision/fixtures.hpp"
 #include "duet/core/error.hpp"
+#include "duet/io/robot_io.hpp"
 
 namespace duet::collision {
 namespace {
@@ -323,17 +324,80 @@ TEST(CollisionWorld, PaddingInflatesObstaclesButNotTheTableForCarriedObjects) {
   EXPECT_TRUE(exact.checkState(0, q1(0)).hits.none());
 }
 
-// certifyMotion samples densely enough that no body point moves more than max_displacement:
-// a 1 rad turn of a joint whose bodies reach r from its axis takes at least r / d samples.
-TEST(CollisionWorld, MotionSamplesBoundTheDisplacementOfEveryPoint) {
+// certifyMotion is continuous: a 1 rad turn sweeps the capsule (r 0.05, x in [0.1, 0.5]) over
+// a thin post at 0.5 rad that checkMotion, sampling only the ends, misses. A post beyond the
+// end pose is reported exactly when its clearance there is below certify_margin.
+TEST(CollisionWorld, CertifyMotionFindsWhatLiesBetweenSamples) {
   const robot::RobotModel robot = oneJointCell();
-  CollisionWorld world(robot, scene::Scene{});
-  world.certifyMotion(0, q1(0), q1(1.0));
-  double reach = 0.0;  // farthest body point from the joint axis, computed from the model
-  for (const auto& b : robot.arms[0].bodies)
-    reach = std::max(reach, b.origin.translation().norm() + 0.5 * b.shape.dims.norm());
-  EXPECT_GE(static_cast<double>(world.collisionChecks()),
-            reach / world.settings().max_displacement);
+  const double margin = CollisionSettings{}.certify_margin;
+  // Post (r 0.01) at radius 0.3: at angle 1 + delta its axis is 0.3 sin(delta) from the
+  // capsule's segment when q = 1, so the clearance is 0.3 sin(delta) - 0.06.
+  const auto angleFor = [](double clearance) { return 1.0 + std::asin((0.06 + clearance) / 0.3); };
+  scene::Scene scene;
+  const auto post = [&](const char* id, double angle) {
+    scene.objects.push_back(
+        cylinder(id, 0.3 * std::cos(angle), 0.3 * std::sin(angle), 0.5, 0.01, 0.2));
+  };
+  post("between", 0.5);
+  post("inside_margin", angleFor(0.6 * margin));
+  post("outside_margin", angleFor(2.0 * margin));
+  post("clear", angleFor(0.03));
+  CollisionWorld world(robot, scene, testing::exactSettings());
+  EXPECT_TRUE(world.checkMotion(0, q1(0), q1(1.0), 1.0).hits.none());  // ends only
+  const auto r = world.certifyMotion(0, q1(0), q1(1.0));
+  EXPECT_FALSE(r.fixed_collision);
+  EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{0, 1}));
+  // Far from everything the motion needs few samples: the clearance lets it jump.
+  CollisionWorld empty(robot, scene::Scene{}, testing::exactSettings());
+  empty.certifyMotion(0, q1(0), q1(1.0));
+  EXPECT_LE(empty.collisionChecks(), 3u);
+}
+
+// Against dense sampling on the dual UR5 cell among cylinders, with and without a carried
+// object: certifyMotion reports everything sampling every 0.002 rad finds (it is continuous),
+// and nothing that the same dense sampling does not find with the obstacles inflated by the
+// margin plus the displacement between dense samples (it is not much more conservative).
+TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
+  const robot::RobotModel robot = io::loadRobot("dual_ur5");
+  scene::Scene scene;
+  int id = 1;
+  for (double x : {0.3, 0.45, 0.6, 0.75})
+    for (double y : {-0.45, -0.3, -0.15, 0.0, 0.15, 0.3, 0.45})
+      scene.objects.push_back(
+          cylinder("O" + std::string(std::to_string(id++)), x, y, 0.2, 0.03, 0.4));
+  CollisionSettings inflated;
+  inflated.padding += inflated.certify_margin + 0.004;
+  CollisionWorld world(robot, scene), dense(robot, scene), loose(robot, scene, inflated);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Attachment held{0, translation(0.0, 0.0, 0.08)};
+  int hits = 0, fixed = 0, compared = 0;
+  for (int i = 0; i < 200; ++i) {
+    const ArmId arm = i % 2;
+    const JointVector mid = robot.arms[arm].home;
+    JointVector a = mid, b = mid;
+    for (int j = 0; j < 6; ++j) {
+      a[j] += 1.2 * u(rng);
+      b[j] = a[j] + 0.5 * u(rng);
+    }
+    const Attachment* att = i % 3 == 0 ? &held : nullptr;
+    const auto c = world.certifyMotion(arm, a, b, att, false);
+    const auto d = dense.checkMotion(arm, a, b, 0.002, att, false);
+    const auto l = loose.checkMotion(arm, a, b, 0.002, att, false);
+    SCOPED_TRACE("motion " + std::to_string(i));
+    EXPECT_TRUE(isSubset(d.hits, c.hits));
+    EXPECT_TRUE(isSubset(c.hits, l.hits));
+    EXPECT_TRUE(!d.fixed_collision || c.fixed_collision);
+    EXPECT_TRUE(!c.fixed_collision || l.fixed_collision);
+    hits += static_cast<int>(c.hits.count());
+    fixed += c.fixed_collision;
+    ++compared;
+  }
+  EXPECT_GT(hits, 40);  // the sample exercises both answers
+  EXPECT_GT(fixed, 10);
+  EXPECT_LT(fixed, compared - 40);
+  // Continuous and yet cheaper than the dense sampling it is compared with.
+  EXPECT_LT(world.collisionChecks(), dense.collisionChecks() / 4);
 }
 
 }  // namespace

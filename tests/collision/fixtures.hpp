@@ -12,11 +12,10 @@
 
 namespace duet::testing {
 
-/// Exact geometry: no padding, motions sampled by the resolution alone.
+/// Exact geometry: no padding.
 inline collision::CollisionSettings exactSettings() {
   collision::CollisionSettings s;
   s.padding = 0.0;
-  s.max_displacement = 1e9;
   return s;
 }
 

@@ -42,11 +42,9 @@ struct CollisionSettings {
   /// inflated by this much (m) for the arm and what it carries; the carried object is checked
   /// against the exact table (it stood on it).
   double padding = 0.0025;
-  /// certifyMotion samples so that no point of the arm (or of a carried object) moves more
-  /// than this (m) between samples, using a per-joint bound on the distance of any body point
-  /// from the joint's axis. With max_displacement <= 2 * padding, a motion whose samples are
-  /// free is free everywhere in between (for the exact geometry).
-  double max_displacement = 0.005;
+  /// certifyMotion reports a contact where the arm (or what it carries) comes within this
+  /// distance (m) of the padded geometry, so its steps never shrink below margin / sweep.
+  double certify_margin = 0.0005;
 };
 
 /// FCL-backed collision queries for one arm at a time (and arm against arm), over the initial
@@ -79,9 +77,13 @@ class CollisionWorld {
   CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b, double resolution,
                           const Attachment* attached = nullptr, bool stop_on_fixed = true);
 
-  /// checkMotion sampled so that no point of the arm (or of what it carries) moves more than
-  /// settings().max_displacement between samples: with max_displacement <= 2 * padding, a
-  /// motion certified free is free everywhere in between, not only at its samples.
+  /// The straight motion from `a` to `b` checked continuously, by conservative advancement:
+  /// from each sample the motion advances only as far as the clearance of every body to
+  /// everything not yet reported allows, using per-body, per-joint bounds on how far a body
+  /// point can move (lever arms from the kinematic chain). What it reports is everything the
+  /// arm touches anywhere along the motion, plus what it comes within
+  /// settings().certify_margin of: a motion certified free is free everywhere in between, not
+  /// only at its samples.
   CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
                             const Attachment* attached = nullptr, bool stop_on_fixed = true);
 
