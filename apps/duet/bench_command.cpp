@@ -26,6 +26,7 @@ struct BenchOptions {
   std::vector<int> generated;  ///< object counts of generated scenes
   int per_size = 3;            ///< generated scenes per object count
   std::uint64_t generator_seed = 1;
+  std::string layout = "dense";  ///< of generated scenes: io::parseLayout
   bool csv = false, json = false;
   std::string output = "-";
 };
@@ -91,6 +92,7 @@ std::vector<Case> buildCases(const BenchOptions& options) {
       io::GeneratorSettings settings;
       settings.num_objects = n;
       settings.seed = options.generator_seed + static_cast<std::uint64_t>(i);
+      settings.layout = io::parseLayout(options.layout);
       c.scenes.push_back(io::generateScene(settings));
     }
     cases.push_back(std::move(c));
@@ -237,6 +239,8 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_option("--per-size", options->per_size, "generated scenes per object count");
   cmd->add_option("--generator-seed", options->generator_seed, "seed of the first generated scene");
+  cmd->add_option("--layout", options->layout, "layout of generated scenes (see generate)")
+      ->check(CLI::IsMember({"dense", "sparse"}));
   auto* csv = cmd->add_flag("--csv", options->csv, "CSV output");
   cmd->add_flag("--json", options->json, "JSON output")->excludes(csv);
   cmd->add_option("-o,--output", options->output, "where to write (- for stdout)");

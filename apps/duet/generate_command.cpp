@@ -16,8 +16,14 @@ void addGenerateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--objects", settings->num_objects, "removable objects, targets included")
       ->check(CLI::Range(2, 120));
   cmd->add_option("--seed", settings->seed, "random seed");
+  auto layout = std::make_shared<std::string>("dense");
+  cmd->add_option("--layout", *layout,
+                  "dense: all in the reachable region (default); sparse: targets apart, at most "
+                  "2 blockers each, the rest scattered over the table")
+      ->check(CLI::IsMember({"dense", "sparse"}));
   cmd->add_option("-o,--output", *out, "scene file to write (- for stdout)");
-  cmd->callback([settings, out, &exit_code] {
+  cmd->callback([settings, layout, out, &exit_code] {
+    settings->layout = io::parseLayout(*layout);
     const scene::Scene scene = io::generateScene(*settings);
     writeText(*out, io::writeScene(scene));
     exit_code = kExitOk;

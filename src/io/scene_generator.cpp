@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <sstream>
 #include <vector>
@@ -32,6 +33,32 @@ struct Footprint {
   double x = 0, y = 0, radius = 0;
 };
 
+/// A rectangle that footprints lie in: x in [x_min, x_max], y in [y_min, y_max].
+struct Region {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+};
+
+/// x in [x_min, x_max], |y| <= y_max.
+Region symmetric(double x_min, double x_max, double y_max) { return {x_min, x_max, -y_max, y_max}; }
+
+constexpr int kNoTarget = -1;
+constexpr int kEitherTarget = -2;
+
+/// Where one object may go.
+struct Spot {
+  Region region;
+  /// Placed near this target (index) for the first quarter of the tries; kEitherTarget: near a
+  /// random one, drawn per try; kNoTarget: anywhere in the region.
+  int near = kNoTarget;
+  double near_gap = 0;  ///< footprint gap to that target: near_gap + near_target_distance
+  /// Sparse: the blocker's slot (0, 1, 2, ...: straight towards the robot, then alternately
+  /// left and right by blocker_spacing); -1: Dense's angles.
+  int slot = -1;
+  int own_target = kNoTarget;  ///< exempt from target_gap (the target it blocks)
+  double target_gap = 0;       ///< footprint gap to the other placed targets, at least
+  double blocker_gap = 0;      ///< footprint gap to placed blockers (Sparse), at least
+};
+
 /// The shape drawn for one object, before it is placed.
 struct Draw {
   bool box = false;
@@ -47,25 +74,87 @@ std::string num(double v) {
   return s.str();
 }
 
-void checkSettings(const GeneratorSettings& s) {
-  auto bad = [](const std::string& key, const std::string& expected, const std::string& got) {
-    throw Error("generateScene: " + key + ": expected " + expected + ", got " + got);
-  };
-  auto finite = [&](const char* key, double v) {
+[[noreturn]] void bad(const std::string& key, const std::string& expected, const std::string& got) {
+  throw Error("generateScene: " + key + ": expected " + expected + ", got " + got);
+}
+
+std::string regionText(const Region& r) {
+  return "x [" + num(r.x_min) + ", " + num(r.x_max) + "], " +
+         (r.y_min == -r.y_max ? "|y| <= " + num(r.y_max)
+                              : "y [" + num(r.y_min) + ", " + num(r.y_max) + "]");
+}
+
+/// Sparse: how much further from the robot (+x) than x_min a target's footprint starts, so that
+/// the blockers in front of it stay in the region.
+double fenceDepth(const GeneratorSettings& s, double radius) {
+  return s.max_blockers_per_target > 0 ? s.blocker_gap + 2 * radius : 0.0;
+}
+
+void requireFinite(std::initializer_list<std::pair<const char*, double>> values) {
+  for (auto [key, v] : values)
     if (!std::isfinite(v)) bad(key, "a finite number", num(v));
-  };
-  for (auto [key, v] : {std::pair<const char*, double>{"box_fraction", s.box_fraction},
-                        {"x_min", s.x_min},
-                        {"x_max", s.x_max},
-                        {"y_max", s.y_max},
-                        {"radius_min", s.radius_min},
-                        {"radius_max", s.radius_max},
-                        {"height_min", s.height_min},
-                        {"height_max", s.height_max},
-                        {"min_gap", s.min_gap},
-                        {"near_target_fraction", s.near_target_fraction},
-                        {"near_target_distance", s.near_target_distance}})
-    finite(key, v);
+}
+
+void checkSparseSettings(const GeneratorSettings& s) {
+  requireFinite({{"table_x_min", s.table_x_min},
+                 {"table_x_max", s.table_x_max},
+                 {"table_y_max", s.table_y_max},
+                 {"blocker_gap", s.blocker_gap},
+                 {"blocker_spacing", s.blocker_spacing},
+                 {"target_separation", s.target_separation},
+                 {"target_clearance", s.target_clearance},
+                 {"blocker_clearance", s.blocker_clearance}});
+  const Region table = symmetric(s.table_x_min, s.table_x_max, s.table_y_max);
+  if (!(s.table_x_max - s.table_x_min >= 2 * s.radius_max && s.table_y_max >= s.radius_max))
+    bad("table_x_min/table_x_max/table_y_max", "a table region that holds an object of radius_max",
+        regionText(table));
+  if (s.max_blockers_per_target < 0 || s.max_blockers_per_target > static_cast<int>(kMaxObjects))
+    bad("max_blockers_per_target", "0.." + std::to_string(kMaxObjects),
+        std::to_string(s.max_blockers_per_target));
+  if (!(s.target_clearance >= s.min_gap))
+    bad("target_clearance", "at least min_gap (" + num(s.min_gap) + ")", num(s.target_clearance));
+  if (!(s.blocker_clearance >= s.min_gap))
+    bad("blocker_clearance", "at least min_gap (" + num(s.min_gap) + ")", num(s.blocker_clearance));
+  if (!(s.blocker_gap >= s.min_gap))
+    bad("blocker_gap", "at least min_gap (" + num(s.min_gap) + ")", num(s.blocker_gap));
+  if (!(s.y_max >= 2 * s.radius_max))
+    bad("y_max",
+        "at least 2 radius_max (" + num(2 * s.radius_max) + ": a target on each side of y = 0)",
+        num(s.y_max));
+  if (!(s.blocker_spacing >= 0 && s.blocker_spacing <= M_PI))
+    bad("blocker_spacing", "0..pi", num(s.blocker_spacing));
+  if (!(s.target_separation >= 0))
+    bad("target_separation", "a non-negative number", num(s.target_separation));
+  // The farthest apart two smallest targets can stand (behind their fences): the diagonal of
+  // their centres' region.
+  const double depth = fenceDepth(s, s.radius_max);
+  if (!(s.x_max - s.x_min - depth >= 2 * s.radius_max))
+    bad("x_min/x_max",
+        "a region deep enough for a target behind its blockers (at least " +
+            num(depth + 2 * s.radius_max) + ")",
+        num(s.x_max - s.x_min));
+  const double r = s.radius_min;
+  const double span = std::hypot(s.x_max - s.x_min - depth - 2 * r, 2 * (s.y_max - r));
+  const double need = std::max(s.target_separation, 2 * r + s.target_clearance);
+  if (span < need)
+    bad("target_separation/target_clearance",
+        "two targets that fit in " + regionText(symmetric(s.x_min + depth, s.x_max, s.y_max)) +
+            " (centres at most " + num(span) + " apart)",
+        "centres at least " + num(need) + " apart");
+}
+
+void checkSettings(const GeneratorSettings& s) {
+  requireFinite({{"box_fraction", s.box_fraction},
+                 {"x_min", s.x_min},
+                 {"x_max", s.x_max},
+                 {"y_max", s.y_max},
+                 {"radius_min", s.radius_min},
+                 {"radius_max", s.radius_max},
+                 {"height_min", s.height_min},
+                 {"height_max", s.height_max},
+                 {"min_gap", s.min_gap},
+                 {"near_target_fraction", s.near_target_fraction},
+                 {"near_target_distance", s.near_target_distance}});
   if (s.num_objects < 2 || s.num_objects > static_cast<int>(kMaxObjects))
     bad("num_objects", "2.." + std::to_string(kMaxObjects) + " (two targets included)",
         std::to_string(s.num_objects));
@@ -77,7 +166,7 @@ void checkSettings(const GeneratorSettings& s) {
         num(s.height_min) + "/" + num(s.height_max));
   if (!(s.x_max - s.x_min >= 2 * s.radius_max && s.y_max >= s.radius_max))
     bad("x_min/x_max/y_max", "a region that holds an object of radius_max",
-        "x [" + num(s.x_min) + ", " + num(s.x_max) + "], |y| <= " + num(s.y_max));
+        regionText(symmetric(s.x_min, s.x_max, s.y_max)));
   if (!(s.box_fraction >= 0 && s.box_fraction <= 1))
     bad("box_fraction", "0..1", num(s.box_fraction));
   if (!(s.near_target_fraction >= 0 && s.near_target_fraction <= 1))
@@ -87,11 +176,18 @@ void checkSettings(const GeneratorSettings& s) {
     bad("near_target_distance", "a non-negative number", num(s.near_target_distance));
   if (s.attempts_per_object < 1 || s.attempts_per_object > 1000000)
     bad("attempts_per_object", "1..1000000", std::to_string(s.attempts_per_object));
+  if (s.layout != Layout::Dense && s.layout != Layout::Sparse)
+    bad("layout", "Dense or Sparse", std::to_string(static_cast<int>(s.layout)));
+  if (s.layout == Layout::Sparse) checkSparseSettings(s);
 }
 
 class Generator {
  public:
-  explicit Generator(const GeneratorSettings& s) : s_(s), rng_(s.seed) {}
+  explicit Generator(const GeneratorSettings& s)
+      : s_(s),
+        rng_(s.seed),
+        region_(symmetric(s.x_min, s.x_max, s.y_max)),
+        table_(symmetric(s.table_x_min, s.table_x_max, s.table_y_max)) {}
 
   scene::Scene run() {
     radius_cap_ = radiusCap();
@@ -105,7 +201,13 @@ class Generator {
       const bool target = k < 2;
       Draw d = draw(!target && rng_.chance(s_.box_fraction));
       const bool near = !target && rng_.chance(s_.near_target_fraction);
-      const Footprint f = place(d, near, k);
+      const Spot spot =
+          s_.layout == Layout::Dense
+              ? Spot{region_,   near ? kEitherTarget : kNoTarget, s_.min_gap, -1, kNoTarget,
+                     s_.min_gap}
+              : sparseSpot(k, near, d);
+      const Footprint f = place(d, spot, k);
+      blocker_.push_back(spot.own_target != kNoTarget);
       scene.objects.push_back(object(k, d, f));
       placed_.push_back(f);
     }
@@ -114,6 +216,38 @@ class Generator {
   }
 
  private:
+  /// Sparse: a target in the region (the second one target_separation from the first), a
+  /// blocker near a target that has room for one more, or a scattered object on the table.
+  Spot sparseSpot(int k, bool near, const Draw& d) {
+    if (k < 2) {
+      // One target on each side of y = 0, each arm's side of the table.
+      if (k == 0) first_target_left_ = rng_.chance(0.5);
+      // Room in front (-x) for the blockers' fence: a gap and a blocker's diameter.
+      Region half = region_;
+      if (s_.max_blockers_per_target > 0) half.x_min += fenceDepth(s_, radius_cap_);
+      (first_target_left_ == (k == 0) ? half.y_min : half.y_max) = 0.0;
+      if (k == 0) return Spot{half, kNoTarget, 0, -1, kNoTarget, s_.min_gap};
+      return Spot{
+          half,
+          kNoTarget,
+          0,
+          -1,
+          kNoTarget,
+          std::max(s_.target_clearance, s_.target_separation - placed_[0].radius - d.radius)};
+    }
+    int own = kNoTarget;
+    if (near) {
+      const int t = rng_.chance(0.5) ? 0 : 1;
+      if (blockers_[t] < s_.max_blockers_per_target)
+        own = t;
+      else if (blockers_[1 - t] < s_.max_blockers_per_target)
+        own = 1 - t;
+    }
+    if (own == kNoTarget)
+      return Spot{table_, kNoTarget, 0, -1, kNoTarget, s_.target_clearance, s_.blocker_clearance};
+    return Spot{region_, own, s_.blocker_gap, blockers_[own]++, own, s_.target_clearance};
+  }
+
   Draw draw(bool box) {
     Draw d;
     d.box = box;
@@ -132,12 +266,14 @@ class Generator {
   }
 
   /// Largest radius drawn, so that the footprints (grown by half the gap) cover at most
-  /// kDensity of the region (grown likewise) on average: random placement gets slow, then
-  /// stuck, well before the densest packing (random sequential adsorption of discs jams near
-  /// 0.55), so dense scenes get smaller objects. Never below radius_min.
+  /// kDensity of the region (Sparse: the table region; grown likewise) on average: random
+  /// placement gets slow, then stuck, well before the densest packing (random sequential
+  /// adsorption of discs jams near 0.55), so dense scenes get smaller objects. Never below
+  /// radius_min.
   double radiusCap() const {
     constexpr double kDensity = 0.33;
-    const double area = (s_.x_max - s_.x_min + s_.min_gap) * (2 * s_.y_max + s_.min_gap);
+    const Region& r = s_.layout == Layout::Dense ? region_ : table_;
+    const double area = (r.x_max - r.x_min + s_.min_gap) * (r.y_max - r.y_min + s_.min_gap);
     const double mean = std::sqrt(kDensity * area / (s_.num_objects * M_PI)) - 0.5 * s_.min_gap;
     return std::clamp(2 * mean - s_.radius_min, s_.radius_min, s_.radius_max);
   }
@@ -156,44 +292,61 @@ class Generator {
     return out;
   }
 
-  bool free(const Footprint& f) const {
-    if (f.x - f.radius < s_.x_min || f.x + f.radius > s_.x_max || f.y - f.radius < -s_.y_max ||
-        f.y + f.radius > s_.y_max)
+  bool free(const Footprint& f, const Spot& spot) const {
+    const Region& r = spot.region;
+    if (f.x - f.radius < r.x_min || f.x + f.radius > r.x_max || f.y - f.radius < r.y_min ||
+        f.y + f.radius > r.y_max)
       return false;
-    for (const Footprint& p : placed_) {
-      const double need = f.radius + p.radius + s_.min_gap;
+    for (std::size_t i = 0; i < placed_.size(); ++i) {
+      const Footprint& p = placed_[i];
+      const bool other_target = i < 2 && static_cast<int>(i) != spot.own_target;
+      const double gap = other_target  ? spot.target_gap
+                         : blocker_[i] ? std::max(s_.min_gap, spot.blocker_gap)
+                                       : s_.min_gap;
+      const double need = f.radius + p.radius + gap;
       const double dx = f.x - p.x, dy = f.y - p.y;
       if (dx * dx + dy * dy < need * need) return false;
     }
     return true;
   }
 
-  /// A free footprint for `d` (shrunk to the smallest size for the second half of the tries).
-  Footprint place(Draw& d, bool near, int k) {
+  /// A free footprint for `d` at `spot` (shrunk to the smallest size for the second half of the
+  /// tries).
+  Footprint place(Draw& d, const Spot& spot, int k) {
+    const Region& r = spot.region;
     const int attempts = s_.attempts_per_object;
     for (int attempt = 0; attempt < attempts; ++attempt) {
       if (attempt == attempts / 2) d = smallest(d);
       Footprint f;
       f.radius = d.radius;
-      if (near && attempt < attempts / 4) {
+      if (spot.near != kNoTarget && attempt < attempts / 4) {
         // Near a target, mostly on the robot's side (-x) of it, where the arms come from.
-        const Footprint& t = placed_[rng_.chance(0.5) ? 0 : 1];
+        const Footprint& t =
+            placed_[spot.near == kEitherTarget ? (rng_.chance(0.5) ? 0 : 1) : spot.near];
         const double distance =
-            t.radius + d.radius + s_.min_gap + rng_.uniform(0.0, s_.near_target_distance);
-        const double angle =
-            rng_.chance(0.75) ? rng_.uniform(0.5 * M_PI, 1.5 * M_PI) : rng_.uniform(-M_PI, M_PI);
+            t.radius + d.radius + spot.near_gap + rng_.uniform(0.0, s_.near_target_distance);
+        double angle = 0;
+        if (spot.slot >= 0) {
+          // In its slot of a fence facing the robot (the origin, between the bases).
+          const int side = spot.slot % 2 ? 1 : -1, step = (spot.slot + 1) / 2;
+          angle = std::atan2(-t.y, -t.x) + side * step * s_.blocker_spacing +
+                  rng_.uniform(-0.25, 0.25) * s_.blocker_spacing;
+        } else {
+          angle =
+              rng_.chance(0.75) ? rng_.uniform(0.5 * M_PI, 1.5 * M_PI) : rng_.uniform(-M_PI, M_PI);
+        }
         f.x = round4(t.x + distance * std::cos(angle));
         f.y = round4(t.y + distance * std::sin(angle));
       } else {
-        f.x = round4(rng_.uniform(s_.x_min + d.radius, s_.x_max - d.radius));
-        f.y = round4(rng_.uniform(-s_.y_max + d.radius, s_.y_max - d.radius));
+        f.x = round4(rng_.uniform(r.x_min + d.radius, r.x_max - d.radius));
+        f.y = round4(rng_.uniform(r.y_min + d.radius, r.y_max - d.radius));
       }
-      if (free(f)) return f;
+      if (free(f, spot)) return f;
     }
     // Random tries failed: scan a 1 mm grid, from a random corner, for any free spot.
     const double step = 1e-3;
-    const double x0 = s_.x_min + d.radius, x1 = s_.x_max - d.radius;
-    const double y0 = -s_.y_max + d.radius, y1 = s_.y_max - d.radius;
+    const double x0 = r.x_min + d.radius, x1 = r.x_max - d.radius;
+    const double y0 = r.y_min + d.radius, y1 = r.y_max - d.radius;
     const long nx = static_cast<long>((x1 - x0) / step) + 1,
                ny = static_cast<long>((y1 - y0) / step) + 1;
     const long offset = static_cast<long>(rng_.unit() * static_cast<double>(nx * ny));
@@ -203,12 +356,12 @@ class Generator {
       f.radius = d.radius;
       f.x = round4(x0 + step * static_cast<double>(cell % nx));
       f.y = round4(y0 + step * static_cast<double>(cell / nx));
-      if (free(f)) return f;
+      if (free(f, spot)) return f;
     }
     std::ostringstream m;
     m << "generateScene: could not place O" << k + 1 << " (object " << k + 1 << " of "
-      << s_.num_objects << ") in x [" << s_.x_min << ", " << s_.x_max << "], |y| <= " << s_.y_max
-      << " with min_gap " << s_.min_gap << " after " << attempts
+      << s_.num_objects << ") in " << regionText(r) << " with min_gap " << s_.min_gap << " after "
+      << attempts
       << " random attempts and a 1 mm grid scan: expected room for it, got a region too crowded "
          "(use fewer objects, a "
          "smaller min_gap or smaller radii)";
@@ -229,11 +382,23 @@ class Generator {
 
   const GeneratorSettings& s_;
   Random rng_;
+  const Region region_, table_;
   double radius_cap_ = 0;
   std::vector<Footprint> placed_;
+  std::vector<bool> blocker_;       ///< per placed object: a Sparse target's blocker
+  int blockers_[2] = {0, 0};        ///< Sparse: blockers placed per target
+  bool first_target_left_ = false;  ///< Sparse: O1 at y >= 0 and O2 at y <= 0, else mirrored
 };
 
 }  // namespace
+
+std::string layoutName(Layout layout) { return layout == Layout::Sparse ? "sparse" : "dense"; }
+
+Layout parseLayout(const std::string& name) {
+  if (name == "dense") return Layout::Dense;
+  if (name == "sparse") return Layout::Sparse;
+  throw Error("layout: expected dense or sparse, got '" + name + "'");
+}
 
 scene::Scene generateScene(const GeneratorSettings& settings) {
   checkSettings(settings);

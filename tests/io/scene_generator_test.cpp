@@ -124,6 +124,16 @@ void expectValidScene(const scene::Scene& s, const GeneratorSettings& g) {
   }
 }
 
+/// generateScene's error message for `g`; empty when it succeeds.
+std::string messageOf(const GeneratorSettings& g) {
+  try {
+    generateScene(g);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(GenerateScene, SameSeedSameBytesOtherSeedOtherScene) {
   for (int n : {2, 10, 60}) {
     const std::string a = writeScene(generateScene(settingsFor(n, 5)));
@@ -259,14 +269,6 @@ TEST(GenerateScene, OvercrowdedRegionFailsClearlyAndQuickly) {
 }
 
 TEST(GenerateScene, InvalidSettingsAreRefused) {
-  auto messageOf = [](const GeneratorSettings& g) {
-    try {
-      generateScene(g);
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   GeneratorSettings g;
   g.num_objects = 1;
   EXPECT_EQ(messageOf(g),
@@ -288,6 +290,193 @@ TEST(GenerateScene, InvalidSettingsAreRefused) {
   g = {};
   g.box_fraction = 1.5;
   EXPECT_NE(messageOf(g).find("box_fraction"), std::string::npos);
+}
+
+/// FNV-1a 64 of a text: a platform-independent fingerprint to pin generated output with.
+std::uint64_t fingerprint(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+GeneratorSettings sparseFor(int n, std::uint64_t seed) {
+  GeneratorSettings s = settingsFor(n, seed);
+  s.layout = Layout::Sparse;
+  return s;
+}
+
+/// Footprint gap between two objects (exact, see clearance()).
+double gapBetween(const scene::Scene& s, std::size_t a, std::size_t b) {
+  return clearance(s.objects[a], s.objects[b]);
+}
+
+TEST(GenerateScene, DenseOutputUnchangedByTheSparseLayout) {
+  // Fingerprints of the output from before Layout existed (same bytes as then).
+  EXPECT_EQ(fingerprint(writeScene(generateScene(settingsFor(10, 3)))), 0x5864499f3d0fde50ULL);
+  EXPECT_EQ(fingerprint(writeScene(generateScene(settingsFor(60, 2)))), 0x262f564ccd6896e3ULL);
+  // The sparse-only settings do not touch a dense scene.
+  GeneratorSettings g = settingsFor(60, 2);
+  g.table_y_max = 0.5;
+  g.max_blockers_per_target = 1;
+  g.target_clearance = 0.3;
+  EXPECT_EQ(writeScene(generateScene(g)), writeScene(generateScene(settingsFor(60, 2))));
+}
+
+TEST(GenerateSceneSparse, SameSeedSameBytesOtherSeedOtherScene) {
+  for (int n : {2, 5, 20, 60}) {
+    const std::string a = writeScene(generateScene(sparseFor(n, 5)));
+    EXPECT_EQ(a, writeScene(generateScene(sparseFor(n, 5))));
+    EXPECT_NE(a, writeScene(generateScene(sparseFor(n, 6))));
+    EXPECT_NE(a, writeScene(generateScene(settingsFor(n, 5)))) << "sparse equals dense";
+  }
+  // Pinned (mt19937_64 with a hand-written mapping: the same on every platform).
+  EXPECT_EQ(fingerprint(writeScene(generateScene(sparseFor(60, 2)))), 0x99478f139d86586fULL);
+  EXPECT_EQ(fingerprint(writeScene(generateScene(sparseFor(20, 7)))), 0x389728666e12ce21ULL);
+}
+
+TEST(GenerateSceneSparse, OnTheTableApartAndBoundedBlockers) {
+  int blocked = 0, targets = 0;
+  for (int n : {2, 3, 5, 10, 20, 40, 60}) {
+    for (int seed = 1; seed <= 20; ++seed) {
+      const GeneratorSettings g = sparseFor(n, static_cast<std::uint64_t>(seed));
+      const scene::Scene s = generateScene(g);
+      // Count, sizes, shapes, min_gap (exact footprints), all inside the table region.
+      GeneratorSettings table = g;
+      table.x_min = g.table_x_min;
+      table.x_max = g.table_x_max;
+      table.y_max = g.table_y_max;
+      expectValidScene(s, table);
+      if (HasFailure()) return;
+      // Targets: in the region, one on each side of y = 0, far enough apart.
+      const Eigen::Vector2d t0 = s.objects[0].pose.translation().head<2>();
+      const Eigen::Vector2d t1 = s.objects[1].pose.translation().head<2>();
+      for (int t = 0; t < 2; ++t) {
+        const auto e = extent(s.objects[t]);
+        EXPECT_GE(e[0], g.x_min - 1e-12);
+        EXPECT_LE(e[1], g.x_max + 1e-12);
+        EXPECT_GE(e[2], -g.y_max - 1e-12);
+        EXPECT_LE(e[3], g.y_max + 1e-12);
+      }
+      EXPECT_LE(t0.y() * t1.y(), 0.0) << "targets on one side, seed " << seed;
+      EXPECT_GE((t0 - t1).norm(), g.target_separation - 1e-12);
+      EXPECT_GE(gapBetween(s, 0, 1), g.target_clearance - 1e-12);
+      // Near each target (closer than target_clearance) only its own few blockers, inside
+      // the region, and not closer than blocker_gap.
+      for (std::size_t t = 0; t < 2; ++t) {
+        int near = 0;
+        bool in_front = false;
+        const Eigen::Vector2d pt = s.objects[t].pose.translation().head<2>();
+        for (std::size_t i = 2; i < s.objects.size(); ++i) {
+          const double gap = gapBetween(s, t, i);
+          if (gap >= g.target_clearance - 1e-12) continue;
+          ++near;
+          EXPECT_GE(gap, g.blocker_gap - 1e-12) << s.objects[i].id << " seed " << seed;
+          const auto e = extent(s.objects[i]);
+          EXPECT_TRUE(e[0] >= g.x_min - 1e-12 && e[1] <= g.x_max + 1e-12 &&
+                      e[2] >= -g.y_max - 1e-12 && e[3] <= g.y_max + 1e-12)
+              << "blocker " << s.objects[i].id << " outside the region, seed " << seed;
+          const Eigen::Vector2d p = s.objects[i].pose.translation().head<2>();
+          in_front = in_front || (p - pt).dot(-pt) > 0;  // towards the robot (the origin)
+        }
+        EXPECT_LE(near, g.max_blockers_per_target) << "target " << t << " seed " << seed;
+        blocked += in_front;
+        ++targets;
+      }
+      if (HasFailure()) return;
+    }
+  }
+  // Most targets of the larger scenes get a blocker between them and the robot.
+  EXPECT_GT(static_cast<double>(blocked) / targets, 0.6);
+}
+
+TEST(GenerateSceneSparse, UsesTheTableBeyondTheRegion) {
+  int outside = 0, total = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    const GeneratorSettings g = sparseFor(60, static_cast<std::uint64_t>(seed));
+    const scene::Scene s = generateScene(g);
+    ASSERT_EQ(s.objects.size(), 60u);
+    for (const auto& o : s.objects) {
+      const Eigen::Vector3d p = o.pose.translation();
+      outside += p.x() < g.x_min || p.x() > g.x_max || std::abs(p.y()) > g.y_max;
+      ++total;
+    }
+  }
+  // The region is about a third of the table region.
+  EXPECT_GT(static_cast<double>(outside) / total, 0.4);
+}
+
+TEST(GenerateSceneSparse, PassesTheGeometricCheckOfDualUr5) {
+  // On dual_ur5's table, clear of its mount, bases and arms at home (FCL, independent).
+  const robot::RobotModel robot = loadRobot("dual_ur5");
+  for (int n : {2, 20, 60})
+    for (int seed = 1; seed <= 10; ++seed) {
+      scene::Scene s = generateScene(sparseFor(n, static_cast<std::uint64_t>(seed)));
+      s.source = "generated.yaml";
+      EXPECT_NO_THROW(checkSceneGeometry(s, robot)) << n << " objects, seed " << seed;
+    }
+}
+
+TEST(GenerateSceneSparse, InvalidSettingsAreRefused) {
+  GeneratorSettings g = sparseFor(10, 1);
+  EXPECT_EQ(messageOf(g), "");
+  g.target_clearance = 0.01;
+  EXPECT_EQ(messageOf(g),
+            "generateScene: target_clearance: expected at least min_gap (0.015), got 0.01");
+  g = sparseFor(10, 1);
+  g.table_y_max = 0.02;
+  EXPECT_EQ(messageOf(g),
+            "generateScene: table_x_min/table_x_max/table_y_max: expected a table region that "
+            "holds an object of radius_max, got x [0.25, 1.05], |y| <= 0.02");
+  g = sparseFor(10, 1);
+  g.max_blockers_per_target = -1;
+  EXPECT_EQ(messageOf(g), "generateScene: max_blockers_per_target: expected 0..128, got -1");
+  g = sparseFor(10, 1);
+  g.target_separation = 2.0;
+  EXPECT_EQ(messageOf(g).rfind("generateScene: target_separation/target_clearance: expected two "
+                               "targets that fit in x [0.5, 0.85], |y| <= 0.45",
+                               0),
+            0u)
+      << messageOf(g);
+  g = sparseFor(10, 1);
+  g.x_max = 0.55;
+  EXPECT_NE(messageOf(g).find("x_min/x_max: expected a region deep enough for a target behind "
+                              "its blockers"),
+            std::string::npos)
+      << messageOf(g);
+  g = sparseFor(10, 1);
+  g.blocker_clearance = 0.0;
+  EXPECT_EQ(messageOf(g),
+            "generateScene: blocker_clearance: expected at least min_gap (0.015), got 0");
+  g = sparseFor(10, 1);
+  g.blocker_gap = std::nan("");
+  EXPECT_EQ(messageOf(g), "generateScene: blocker_gap: expected a finite number, got nan");
+  g = sparseFor(10, 1);
+  g.blocker_spacing = 4.0;
+  EXPECT_EQ(messageOf(g), "generateScene: blocker_spacing: expected 0..pi, got 4");
+  g = sparseFor(10, 1);
+  g.y_max = 0.05;
+  EXPECT_EQ(messageOf(g).rfind("generateScene: y_max: expected at least 2 radius_max", 0), 0u)
+      << messageOf(g);
+  // An overcrowded table fails like the dense layout, naming the table region.
+  g = sparseFor(128, 1);
+  g.table_x_max = 0.9;
+  g.table_y_max = 0.5;
+  const std::string m = messageOf(g);
+  EXPECT_EQ(m.rfind("generateScene: could not place O", 0), 0u) << m;
+  EXPECT_NE(m.find("x [0.25, 0.9], |y| <= 0.5"), std::string::npos) << m;
+}
+
+TEST(GenerateScene, LayoutNames) {
+  EXPECT_EQ(parseLayout("dense"), Layout::Dense);
+  EXPECT_EQ(parseLayout("sparse"), Layout::Sparse);
+  EXPECT_EQ(layoutName(Layout::Dense), "dense");
+  EXPECT_EQ(layoutName(Layout::Sparse), "sparse");
+  try {
+    parseLayout("Sparse");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "layout: expected dense or sparse, got 'Sparse'");
+  }
 }
 
 }  // namespace

@@ -7,6 +7,18 @@
 
 namespace duet::io {
 
+/// How generateScene lays the objects out (see generateScene).
+enum class Layout {
+  Dense,   ///< everything in the reachable region, many objects near the targets (default)
+  Sparse,  ///< targets apart, a few blockers each, the rest scattered over the table
+};
+
+/// "dense" or "sparse".
+std::string layoutName(Layout layout);
+/// The layout named "dense" or "sparse".
+/// @throws duet::Error `layout: expected dense or sparse, got <name>` for any other name.
+Layout parseLayout(const std::string& name);
+
 /// Settings of generateScene. Lengths in metres, angles in radians; world frame of design.md
 /// (table top z = 0, x away from the robot).
 struct GeneratorSettings {
@@ -25,6 +37,25 @@ struct GeneratorSettings {
   double near_target_fraction = 0.5;
   double near_target_distance = 0.06;  ///< extra distance beyond contact + min_gap, at most
   int attempts_per_object = 2000;      ///< placement tries before giving up (never hangs)
+
+  Layout layout = Layout::Dense;
+  // Sparse layout only (ignored by Dense):
+  /// Region the scattered objects lie in: the table top (dual_ur5: x in [0.2, 1.1],
+  /// |y| <= 0.8) less a margin; partly out of both arms' reach, clear of the mount.
+  double table_x_min = 0.25, table_x_max = 1.05, table_y_max = 0.75;  ///< |y| <= table_y_max
+  int max_blockers_per_target = 3;  ///< objects placed near each target, at most
+  /// Footprint gap from a blocker to its target: blocker_gap plus up to near_target_distance
+  /// (>= min_gap; wide enough that the hand grasping the blocker misses the target).
+  double blocker_gap = 0.07;
+  /// Angle (rad) around a target between neighbouring blockers: they stand in a fence facing
+  /// the robot, the first straight between the target and the origin (+- a quarter of this).
+  double blocker_spacing = 0.9;
+  double target_separation = 0.3;  ///< between the two targets' centres, at least
+  /// Between a target's footprint and that of any object but its own blockers, at least
+  /// (>= min_gap), so that scattered objects and the other target's blockers stay off it.
+  double target_clearance = 0.2;
+  /// Between a blocker's footprint and a scattered object's, at least (>= min_gap).
+  double blocker_clearance = 0.1;
 };
 
 /// A random clutter scene: num_objects upright cylinders (and about box_fraction boxes, yawed
@@ -34,6 +65,17 @@ struct GeneratorSettings {
 /// placed first, then the others, some near a target. Values are rounded to 0.1 mm and 1e-4
 /// rad. Deterministic for a seed on every platform (std::mt19937_64, own uniform mapping).
 /// When a sampled size cannot be placed, smaller sizes down to radius_min are tried.
+///
+/// Layout::Dense (default; output unchanged since it was added) puts every object in the
+/// region and each non-target near a target with probability near_target_fraction.
+/// Layout::Sparse (realistic clutter that stays mostly solvable with many objects): the targets
+/// lie in the region, target_separation apart; each non-target becomes, with probability
+/// near_target_fraction, a blocker of a random target that has fewer than
+/// max_blockers_per_target (placed near it as in Dense, inside the region); all other objects
+/// are scattered over the table region (table_x_min..table_x_max, |y| <= table_y_max). Objects
+/// that are not a target's blockers keep target_clearance from it; a blocker that finds no
+/// spot near its target is scattered. The largest radius is chosen from the table region's
+/// area instead of the region's.
 /// @throws duet::Error on invalid settings or when an object cannot be placed after
 ///         attempts_per_object tries (the region is too crowded).
 scene::Scene generateScene(const GeneratorSettings& settings);
