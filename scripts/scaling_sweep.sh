@@ -4,16 +4,21 @@
 #   scripts/scaling_sweep.sh [DUET_BINARY] [PER_SIZE] [SEEDS] [OUT_DIR]
 # Defaults: build/bin/duet, 3 scenes per size, 1 seed, docs/img. Writes OUT_DIR/scaling.csv,
 # OUT_DIR/scaling_time.svg and OUT_DIR/scaling_size.svg.
+# Env: SIZES (object counts, default 5,10,20,40,60); LAYOUT (generator layout, default sparse:
+# targets apart with at most 3 blockers each, the other objects scattered over the table, so
+# that large scenes stay mostly solvable; LAYOUT=dense gives the old sweep, in which nearly
+# every scene of 20 or more objects has no solution).
 set -eu
 duet=${1:-build/bin/duet}
 per_size=${2:-3}
 seeds=${3:-1}
 out=${4:-docs/img}
 sizes=${SIZES:-5,10,20,40,60}
+layout=${LAYOUT:-sparse}
 mkdir -p "$out"
-echo "load before: $(uptime)" >&2
-"$duet" bench --generated "$sizes" --per-size "$per_size" --seeds "$seeds" --csv \
-  -o "$out/scaling.csv"
+echo "layout $layout; load before: $(uptime)" >&2
+"$duet" bench --generated "$sizes" --layout "$layout" --per-size "$per_size" --seeds "$seeds" \
+  --csv -o "$out/scaling.csv"
 echo "load after: $(uptime)" >&2
 
 python3 - "$out/scaling.csv" "$out" <<'EOF'

@@ -19,7 +19,7 @@ void addGenerateCommand(CLI::App& app, int& exit_code) {
   auto layout = std::make_shared<std::string>("dense");
   cmd->add_option("--layout", *layout,
                   "dense: all in the reachable region (default); sparse: targets apart, at most "
-                  "2 blockers each, the rest scattered over the table")
+                  "3 blockers each, the rest scattered over the table")
       ->check(CLI::IsMember({"dense", "sparse"}));
   cmd->add_option("-o,--output", *out, "scene file to write (- for stdout)");
   cmd->callback([settings, layout, out, &exit_code] {

@@ -143,6 +143,14 @@ timeout 120 "$duet" plan "$tmp/g1.yaml" --json "$tmp/g.json" -q >/dev/null 2>&1
 code=$?
 [[ $code -eq 0 || $code -eq 1 ]] || fail "plan of a generated scene exited $code"
 [[ $code -eq 0 ]] && { expect 0 "$duet" validate "$tmp/g1.yaml" "$tmp/g.json"; }
+# --layout sparse: deterministic, not the dense scene; an unknown layout is bad usage.
+expect 0 "$duet" generate --objects 40 --seed 3 --layout sparse -o "$tmp/s1.yaml"
+expect 0 "$duet" generate --objects 40 --seed 3 --layout sparse -o "$tmp/s2.yaml"
+cmp -s "$tmp/s1.yaml" "$tmp/s2.yaml" || fail "generate --layout sparse is not deterministic"
+"$duet" generate --objects 40 --seed 3 --layout dense | cmp -s - "$tmp/s1.yaml" &&
+  fail "--layout sparse gave the dense scene"
+expect 2 "$duet" generate --layout loose
+one_line_error
 
 if ((failures)); then
   echo "$failures failure(s)"

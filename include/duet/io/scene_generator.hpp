@@ -68,14 +68,19 @@ struct GeneratorSettings {
 ///
 /// Layout::Dense (default; output unchanged since it was added) puts every object in the
 /// region and each non-target near a target with probability near_target_fraction.
-/// Layout::Sparse (realistic clutter that stays mostly solvable with many objects): the targets
-/// lie in the region, target_separation apart; each non-target becomes, with probability
-/// near_target_fraction, a blocker of a random target that has fewer than
-/// max_blockers_per_target (placed near it as in Dense, inside the region); all other objects
-/// are scattered over the table region (table_x_min..table_x_max, |y| <= table_y_max). Objects
-/// that are not a target's blockers keep target_clearance from it; a blocker that finds no
-/// spot near its target is scattered. The largest radius is chosen from the table region's
-/// area instead of the region's.
+/// Layout::Sparse (realistic clutter that stays mostly solvable with many objects):
+/// - the targets lie in the region, one at y >= 0 and one at y <= 0 (which one is drawn), their
+///   centres target_separation apart, their footprints blocker_gap + twice the largest radius
+///   drawn (a blocker's depth) further from the robot than x_min;
+/// - each non-target becomes, with probability near_target_fraction, a blocker of a random
+///   target that has fewer than max_blockers_per_target, placed inside the region in the next
+///   slot of a fence in front of the target (towards the origin, blocker_spacing apart),
+///   blocker_gap + up to near_target_distance from it; if no spot there is free, anywhere in
+///   the region (still keeping target_clearance from the other target);
+/// - all others are scattered over the table region (table_x_min..table_x_max,
+///   |y| <= table_y_max), keeping target_clearance from both targets and blocker_clearance
+///   from every blocker.
+/// The largest radius is chosen from the table region's area instead of the region's.
 /// @throws duet::Error on invalid settings or when an object cannot be placed after
 ///         attempts_per_object tries (the region is too crowded).
 scene::Scene generateScene(const GeneratorSettings& settings);
