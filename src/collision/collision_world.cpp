@@ -429,15 +429,22 @@ struct CollisionWorld::Impl {
   bool armsTouch() {
     ArmData& p = arms[0];
     ArmData& r = arms[1];
-    if (settings.broad_phase && !p.box.overlaps(r.box)) return false;
+    const bool bp = settings.broad_phase;
+    if (bp && !p.box.overlaps(r.box)) return false;
     const auto bodyVsArm = [&](const Body& x, ArmData& other) {
-      if (settings.broad_phase && !x.box.overlaps(other.box)) return false;
-      for (const Body& y : other.bodies)
-        if (collide(x, y)) return true;
+      if (bp && !x.box.overlaps(other.box)) return false;
+      for (const auto& g : other.groups) {
+        if (bp && !x.box.overlaps(g.box)) continue;
+        for (int j : g.members)
+          if (collide(x, other.bodies[j])) return true;
+      }
       return other.carried && collide(x, *other.carried);
     };
-    for (const Body& x : p.bodies)
-      if (bodyVsArm(x, r)) return true;
+    for (const auto& g : p.groups) {
+      if (bp && !g.box.overlaps(r.box)) continue;
+      for (int i : g.members)
+        if (bodyVsArm(p.bodies[i], r)) return true;
+    }
     return p.carried && bodyVsArm(*p.carried, r);
   }
 };

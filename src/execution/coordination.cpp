@@ -1,27 +1,33 @@
 #include "duet/execution/coordination.hpp"
 
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <tuple>
+#include <unordered_map>
 
 #include "duet/core/error.hpp"
 
 namespace duet::execution {
 namespace {
 
-/// Lazily evaluated, cached raw collision answers with an optional dilation margin.
+/// Lazily evaluated, cached raw collision answers with an optional dilation margin. The cache
+/// is tiled and a tile is allocated when first touched: a path check touches a thin band of
+/// a diagram whose full grid can be millions of cells.
 class CellCache {
  public:
   CellCache(std::size_t n1, std::size_t n2, const CellCollision& collides, int margin,
             std::size_t max_checks)
       : n1_(n1),
         n2_(n2),
+        tiles2_((n2 + kTile - 1) / kTile),
         collides_(collides),
         margin_(margin),
         max_checks_(max_checks),
-        raw_(n1 * n2, kUnknown) {}
+        tiles_(((n1 + kTile - 1) / kTile) * tiles2_) {}
 
   /// Blocked with margin. Sets limit_reached() when the check budget runs out (then answers
   /// "blocked").
@@ -39,9 +45,17 @@ class CellCache {
   std::uint64_t checks() const { return checks_; }
 
  private:
+  static constexpr std::size_t kTile = 64;
   static constexpr signed char kUnknown = -1;
+  using Tile = std::array<signed char, kTile * kTile>;
+
   bool rawBlocked(std::size_t i, std::size_t j) {
-    signed char& c = raw_[i * n2_ + j];
+    auto& tile = tiles_[(i / kTile) * tiles2_ + j / kTile];
+    if (!tile) {
+      tile = std::make_unique<Tile>();
+      tile->fill(kUnknown);
+    }
+    signed char& c = (*tile)[(i % kTile) * kTile + j % kTile];
     if (c == kUnknown) {
       if (checks_ >= max_checks_) {
         limit_reached_ = true;
@@ -52,11 +66,11 @@ class CellCache {
     }
     return c == 1;
   }
-  std::size_t n1_, n2_;
+  std::size_t n1_, n2_, tiles2_;
   const CellCollision& collides_;
   int margin_;
   std::size_t max_checks_;
-  std::vector<signed char> raw_;
+  std::vector<std::unique_ptr<Tile>> tiles_;
   std::uint64_t checks_ = 0;
   bool limit_reached_ = false;
 };
@@ -103,24 +117,34 @@ CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<d
     return std::max(end1 - (t1[i] - t1.front()), end2 - (t2[j] - t2.front()));
   };
   const std::size_t cells = n1 * n2;
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> g(cells, inf);
-  std::vector<std::size_t> parent(cells, cells);
-  std::vector<char> closed(cells, 0);
+  // Search state only for the cells reached (the full grid can be millions of cells).
+  struct Node {
+    double g = std::numeric_limits<double>::infinity();
+    std::size_t parent = 0;
+    bool closed = false;
+  };
+  std::unordered_map<std::size_t, Node> nodes;
+  nodes.reserve(1u << 12);
   // (f, -g, index): smallest f first; among equal f the deeper node; then the smaller index.
   using Entry = std::tuple<double, double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  g[0] = 0.0;
+  nodes[0].g = 0.0;
+  nodes[0].parent = cells;
   open.emplace(h(0, 0), -0.0, 0);
   const std::size_t goal = cells - 1;
+  bool reached = false;
   while (!open.empty()) {
     const auto [f, neg_g, idx] = open.top();
     open.pop();
-    if (closed[idx]) continue;
-    closed[idx] = 1;
-    if (idx == goal) break;
+    Node& node = nodes[idx];
+    if (node.closed) continue;
+    node.closed = true;
+    if (idx == goal) {
+      reached = true;
+      break;
+    }
     const std::size_t i = idx / n2, j = idx % n2;
-    const double gi = g[idx];
+    const double gi = node.g;
     const std::array<std::array<std::size_t, 2>, 3> moves{{{1, 0}, {0, 1}, {1, 1}}};
     for (const auto& mv : moves) {
       const std::size_t a = i + mv[0], b = j + mv[1];
@@ -128,23 +152,24 @@ CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<d
       if (!mv[0] && !canWait(rest1, i, n1)) continue;  // arm 1 would stop mid-segment
       if (!mv[1] && !canWait(rest2, j, n2)) continue;  // arm 2 would stop mid-segment
       const std::size_t nidx = a * n2 + b;
-      if (closed[nidx]) continue;
       const double d1 = mv[0] ? t1[a] - t1[i] : 0.0;
       const double d2 = mv[1] ? t2[b] - t2[j] : 0.0;
       const double ng = gi + std::max(d1, d2);
-      if (ng >= g[nidx]) continue;
+      auto it = nodes.find(nidx);
+      if (it != nodes.end() && (it->second.closed || ng >= it->second.g)) continue;
       if (cache.blocked(a, b)) continue;
-      g[nidx] = ng;
-      parent[nidx] = idx;
+      Node& next = it != nodes.end() ? it->second : nodes[nidx];
+      next.g = ng;
+      next.parent = idx;
       open.emplace(ng + h(a, b), -ng, nidx);
     }
     if (cache.limitReached()) break;
   }
-  if (!closed[goal]) return finish();
+  if (!reached) return finish();
   result.found = true;
-  for (std::size_t idx = goal; idx != cells; idx = parent[idx]) {
+  for (std::size_t idx = goal; idx != cells; idx = nodes[idx].parent) {
     result.path.push_back({idx / n2, idx % n2});
-    result.times.push_back(g[idx]);
+    result.times.push_back(nodes[idx].g);
     if (idx == 0) break;
   }
   std::reverse(result.path.begin(), result.path.end());

@@ -642,11 +642,11 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
               rm.dh_free ? rm.dh_len : detail::distance(rm.q[1], rm.q[0]),
               &rm.q[0]};
       sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, settings.mcr_mode,
-                           settings.max_labels);
+                           settings.max_labels, q.avoid);
       ++result.stats.paths_computed;
       if (!sr.found && sr.truncated) {
         sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, McrMode::Greedy,
-                             settings.max_labels);
+                             settings.max_labels, q.avoid);
         ++result.stats.paths_computed;
       }
       if (sr.found || densified >= settings.max_densify_rounds) break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <tuple>
 #include <limits>
 #include <optional>
 #include <random>
@@ -366,8 +367,11 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
         continue;
       }
       const double len = detail::pathLength(path->waypoints);
-      if (!best || set.count() < best_set.count() ||
-          (set.count() == best_set.count() && len < best_len)) {
+      // Fewest objects, then fewest the caller would rather keep (targets), then shortest.
+      const auto rank = [&](const ObjectSet& x, double l) {
+        return std::make_tuple(x.count(), (x & q.avoid).count(), l);
+      };
+      if (!best || rank(set, len) < rank(best_set, best_len)) {
         best = path;
         best_set = set;
         best_len = len;

@@ -60,6 +60,8 @@ std::array<ArcAnswer, kNumArms> queryObject(planning::MotionPlanner& planner,
     query.arm = arm;
     query.object = object;
     query.kind = target ? ActionKind::Grasp : ActionKind::Remove;
+    for (ObjectId t : problem.targets)
+      if (t != object) query.avoid.set(static_cast<std::size_t>(t));
     queries.push_back(query);
   }
   // Both arms' queries at once: a planner may answer them concurrently.

@@ -53,7 +53,7 @@ TEST(ProblemIo, OracleAnswersFromPaths) {
   task::AbstractOracle oracle(p);
   EXPECT_EQ(oracle.numObjects(), 3);
   EXPECT_EQ(oracle.objectName(1), "O2");
-  planning::MotionQuery q{0, 0, planning::ActionKind::Grasp, {}};
+  planning::MotionQuery q{0, 0, planning::ActionKind::Grasp, {}, {}};
   auto r = oracle.query(q);
   EXPECT_EQ(r.status, planning::MotionStatus::Found);
   EXPECT_EQ(members(r.blocking_set), (std::vector<ObjectId>{1, 2}));
@@ -62,7 +62,7 @@ TEST(ProblemIo, OracleAnswersFromPaths) {
   EXPECT_EQ(members(r.blocking_set), (std::vector<ObjectId>{2}));
   q.arm = 1;
   EXPECT_EQ(oracle.query(q).status, planning::MotionStatus::Unreachable);
-  q = planning::MotionQuery{1, 2, planning::ActionKind::Remove, {}};
+  q = planning::MotionQuery{1, 2, planning::ActionKind::Remove, {}, {}};
   EXPECT_EQ(oracle.query(q).status, planning::MotionStatus::Unreachable);
 }
 

@@ -42,6 +42,14 @@ struct ExplicitGraph {
   }
   bool isGoal(std::uint64_t node) const { return goal[node]; }
   double heuristic(std::uint64_t) const { return 0.0; }
+  /// A valid, evaluated edge u - v hitting `objects`.
+  void add(int u, int v, double length, const std::vector<int>& objects) {
+    ObjectSet label;
+    for (int o : objects) label.set(static_cast<std::size_t>(o));
+    adj[u].push_back(static_cast<int>(edges.size()));
+    adj[v].push_back(static_cast<int>(edges.size()));
+    edges.push_back({u, v, length, label, true, false});
+  }
 };
 
 ExplicitGraph randomGraph(std::mt19937_64& rng, int n, int m, int objects, bool lazy) {
@@ -197,6 +205,38 @@ TEST(McrSearch, TiesBrokenByLength) {
   EXPECT_NEAR(r.length, 0.5, 1e-12);
 }
 
+// Among covers of the smallest size the one with fewer `avoid` objects wins, even when longer;
+// a larger cover never wins for it. 0 -> 3 directly hits {1} (0.5), via 1 hits {2} (2.0), via
+// 2 hits {2, 4} (1.0).
+TEST(McrSearch, AvoidBreaksTiesAmongSmallestCoversOnly) {
+  ExplicitGraph g;
+  g.n = 4;
+  g.adj.resize(4);
+  g.goal = {false, false, false, true};
+  g.add(0, 3, 0.5, {1});
+  g.add(0, 1, 1.0, {2});
+  g.add(1, 3, 1.0, {});
+  g.add(0, 2, 0.5, {2, 4});
+  g.add(2, 3, 0.5, {});
+  for (McrMode mode : {McrMode::Exact, McrMode::Greedy}) {
+    McrSearcher s;
+    auto r = s.search(g, 0, ObjectSet{}, ObjectSet{}, mode);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.cover.to_ulong(), 0b10u);  // {1}: shortest of the smallest
+    ObjectSet avoid;
+    avoid.set(1);
+    r = s.search(g, 0, ObjectSet{}, ObjectSet{}, mode, 2'000'000, avoid);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.cover.to_ulong(), 0b100u);  // {2}: as small, avoids 1
+    EXPECT_NEAR(r.length, 2.0, 1e-12);
+    avoid.set(2);
+    r = s.search(g, 0, ObjectSet{}, ObjectSet{}, mode, 2'000'000, avoid);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.cover.count(), 1u);  // never {2, 4} to dodge both
+    EXPECT_EQ(r.cover.to_ulong(), 0b10u);
+  }
+}
+
 TEST(McrSearch, ExactBeatsGreedyOnTheClassicTrap) {
   // Greedy keeps at node 2 the cover {0} (via 1) and loses the route {1} that joins {1} later.
   //   0 -{0}- 1 -- 2 -{1}- 3 (goal) and 0 -{1}- 4 -- 2 (longer).
@@ -204,18 +244,11 @@ TEST(McrSearch, ExactBeatsGreedyOnTheClassicTrap) {
   g.n = 5;
   g.adj.resize(5);
   g.goal = {false, false, false, true, false};
-  auto add = [&](int u, int v, double len, std::vector<int> objs) {
-    ObjectSet lab;
-    for (int o : objs) lab.set(o);
-    g.adj[u].push_back(static_cast<int>(g.edges.size()));
-    g.adj[v].push_back(static_cast<int>(g.edges.size()));
-    g.edges.push_back({u, v, len, lab, true, false});
-  };
-  add(0, 1, 1.0, {0});
-  add(1, 2, 1.0, {});
-  add(2, 3, 1.0, {1});
-  add(0, 4, 1.0, {1});
-  add(4, 2, 5.0, {});
+  g.add(0, 1, 1.0, {0});
+  g.add(1, 2, 1.0, {});
+  g.add(2, 3, 1.0, {1});
+  g.add(0, 4, 1.0, {1});
+  g.add(4, 2, 5.0, {});
   McrSearcher s;
   const auto exact = s.search(g, 0, ObjectSet{}, ObjectSet{}, McrMode::Exact);
   ASSERT_TRUE(exact.found);

@@ -27,9 +27,10 @@ struct McrSearchResult {
 /// Minimum-constraint-removal search (Hauser, "The minimum constraint removal problem with
 /// three robotics applications", IJRR 2014) over an implicit graph whose edges carry labels
 /// (sets of objects). Finds a start-to-goal path minimising first the size of the union of its
-/// labels (the cover) and then its length. Best-first on (|cover|, length + heuristic); in Exact
-/// mode each node keeps every non-dominated (cover, length) label, (C', g') dominating (C, g)
-/// when C' is a subset of C and g' <= g; in Greedy mode one label per node.
+/// labels (the cover), then how many objects of `avoid` the cover holds, then its length.
+/// Best-first on (|cover|, |cover & avoid|, length + heuristic); in Exact mode each node keeps
+/// every non-dominated (cover, length) label, (C', g') dominating (C, g) when C' is a subset of
+/// C and g' <= g; in Greedy mode one label per node.
 ///
 /// Edge labels may be unknown until evaluated: such edges are pushed with the parent's cover
 /// (a lower bound) and evaluated only when popped (lazy evaluation).
@@ -49,7 +50,8 @@ class McrSearcher {
  public:
   template <class Graph>
   McrSearchResult search(Graph& graph, std::uint64_t start, const ObjectSet& start_label,
-                         const ObjectSet& ignore, McrMode mode, std::size_t max_labels = 2'000'000);
+                         const ObjectSet& ignore, McrMode mode, std::size_t max_labels = 2'000'000,
+                         const ObjectSet& avoid = {});
 
  private:
   enum class LabelState : std::uint8_t { Pending, Alive, Dead };
@@ -63,10 +65,12 @@ class McrSearcher {
   };
   struct Entry {
     std::uint32_t count;
+    std::uint32_t avoided;
     double f;
     std::int32_t label;
     bool operator>(const Entry& o) const {
       if (count != o.count) return count > o.count;
+      if (avoided != o.avoided) return avoided > o.avoided;
       if (f != o.f) return f > o.f;
       return label > o.label;  // deterministic: older first
     }
@@ -74,6 +78,15 @@ class McrSearcher {
 
   bool dominated(std::uint64_t node, const ObjectSet& cover, double g, McrMode mode);
   void insert(std::int32_t label, McrMode mode);
+  /// Greedy mode's order of two labels at a node: (|cover|, |cover & avoid|, g).
+  bool greedyBetter(const Label& a, const ObjectSet& cover, double g) const {
+    const std::size_t x = a.cover.count(), y = cover.count();
+    if (x != y) return x < y;
+    const std::size_t ax = (a.cover & avoid_).count(), ay = (cover & avoid_).count();
+    return ax < ay || (ax == ay && a.g <= g);
+  }
+
+  ObjectSet avoid_;
 
   std::vector<Label> labels_;
   std::unordered_map<std::uint64_t, std::vector<std::int32_t>> at_node_;
@@ -89,9 +102,8 @@ inline bool McrSearcher::dominated(std::uint64_t node, const ObjectSet& cover, d
     if (l.state != LabelState::Alive) continue;
     if (mode == McrMode::Exact) {
       if (l.g <= g && isSubset(l.cover, cover)) return true;
-    } else {
-      const std::size_t a = l.cover.count(), b = cover.count();
-      if (a < b || (a == b && l.g <= g)) return true;
+    } else if (greedyBetter(l, cover, g)) {
+      return true;
     }
   }
   return false;
@@ -117,16 +129,19 @@ inline void McrSearcher::insert(std::int32_t label, McrMode mode) {
 
 template <class Graph>
 McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const ObjectSet& start_label,
-                                    const ObjectSet& ignore, McrMode mode, std::size_t max_labels) {
+                                    const ObjectSet& ignore, McrMode mode, std::size_t max_labels,
+                                    const ObjectSet& avoid) {
   McrSearchResult result;
+  avoid_ = avoid & ~ignore;
   labels_.clear();
   at_node_.clear();
   heap_.clear();
   const ObjectSet keep = ~ignore;
   const auto push = [&](std::int32_t id) {
     const Label& l = labels_[static_cast<std::size_t>(id)];
-    heap_.push_back(
-        {static_cast<std::uint32_t>(l.cover.count()), l.g + graph.heuristic(l.node), id});
+    heap_.push_back({static_cast<std::uint32_t>(l.cover.count()),
+                     static_cast<std::uint32_t>((l.cover & avoid_).count()),
+                     l.g + graph.heuristic(l.node), id});
     std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>{});
   };
   labels_.push_back({start, start_label & keep, 0.0, -1, LabelState::Pending, 0});

@@ -17,6 +17,10 @@ struct MotionQuery {
   ObjectId object = -1;
   ActionKind kind = ActionKind::Remove;
   ObjectSet gone;
+  /// Objects to keep out of the blocking set where a set of the same size allows it (the task
+  /// graph passes the other targets: a target in a blocking set makes a loop). Beyond the
+  /// paper, which leaves ties among smallest sets open.
+  ObjectSet avoid;
 };
 
 enum class MotionStatus {

@@ -32,8 +32,8 @@ struct PlannerSettings {
 
   // --- mcr ---
   McrMode mcr_mode = McrMode::Exact;
-  int roadmap_size = 600;  ///< samples per arm valid w.r.t. fixed geometry
-  int k_neighbors = 10;    ///< k-nearest edges of each vertex
+  int roadmap_size = 300;  ///< samples per arm valid w.r.t. fixed geometry
+  int k_neighbors = 8;     ///< k-nearest edges of each vertex
   /// Roadmap vertices each grasp's pre-grasp and lift configurations connect to (plus home,
   /// resp. drop, always).
   int k_grasp_neighbors = 3;
