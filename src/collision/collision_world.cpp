@@ -142,6 +142,20 @@ struct Body {
     const Eigen::Vector3d r = Eigen::Vector3d::Constant(bound.radius);
     box = {a.cwiseMin(b) - r, a.cwiseMax(b) + r};
   }
+  /// Where the body is: everything place/placeOn set.
+  struct Placement {
+    Eigen::Vector3d a, b;
+    Aabb box;
+    Pose world;
+  };
+  Placement placement() const noexcept { return {a, b, box, world()}; }
+  void restore(const Placement& p) noexcept {
+    a = p.a;
+    b = p.b;
+    box = p.box;
+    world_ = p.world;
+    stale_ = nullptr;
+  }
   const Pose& world() const noexcept {
     if (stale_) {
       world_ = *stale_ * origin;
@@ -185,6 +199,11 @@ struct ArmData {
   Aabb parked_box;
   std::vector<std::vector<double>> lever;  // per body, per joint (bodyLever)
   std::vector<double> tcp_lever;              // per joint (tcpLever)
+  // What armsCollide last posed (poseForArms); any other pose invalidates it.
+  bool arms_pose_valid = false;
+  JointVector arms_q;
+  ObjectId arms_object = -1;
+  Pose arms_tcp_T_object = Pose::Identity();
   std::vector<int> body_joint;                // per body: the last joint moving it (-1: none)
   /// Bodies moved by the same joints (rigid together, e.g. the hand), with their joint box:
   /// one box test rejects the whole group.
@@ -230,9 +249,27 @@ struct CollisionWorld::Impl {
     return fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, result) > 0;
   }
 
+  /// pose, skipped when the arm is still posed as the previous armsCollide left it (a
+  /// coordination diagram tests one sample of an arm against many of the other in a row).
+  void poseForArms(const robot::ArmModel& model, ArmId arm, const JointVector& q,
+                   const Attachment* attached) {
+    ArmData& d = arms[arm];
+    const ObjectId object = attached ? attached->object : -1;
+    if (d.arms_pose_valid && d.arms_q.size() == q.size() && d.arms_q == q &&
+        d.arms_object == object &&
+        (!attached || d.arms_tcp_T_object.matrix() == attached->tcp_T_object.matrix()))
+      return;
+    pose(model, arm, q, attached);
+    d.arms_pose_valid = true;
+    d.arms_q = q;
+    d.arms_object = object;
+    if (attached) d.arms_tcp_T_object = attached->tcp_T_object;
+  }
+
   void pose(const robot::ArmModel& model, ArmId arm, const JointVector& q,
             const Attachment* attached) {
     ArmData& d = arms[arm];
+    d.arms_pose_valid = false;
     DUET_THROW_UNLESS(q.size() == model.dof(), "collision world: arm " + model.name +
                                                    ": expected " + std::to_string(model.dof()) +
                                                    " joint values, got " +
@@ -668,11 +705,64 @@ CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const 
   return out;
 }
 
+struct ArmSnapshot::Data {
+  ArmId arm = 0;
+  std::vector<Body::Placement> bodies;
+  std::vector<Aabb> groups;
+  Aabb box;
+  ObjectId carried = -1;
+  Body::Placement carried_at{};
+};
+
+ArmSnapshot::ArmSnapshot() = default;
+ArmSnapshot::~ArmSnapshot() = default;
+ArmSnapshot::ArmSnapshot(ArmSnapshot&&) noexcept = default;
+ArmSnapshot& ArmSnapshot::operator=(ArmSnapshot&&) noexcept = default;
+
+ArmSnapshot CollisionWorld::snapshot(ArmId arm, const JointVector& q, const Attachment* attached) {
+  DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
+  impl_->pose(robot_.arms[arm], arm, q, attached);
+  const ArmData& d = impl_->arms[arm];
+  ArmSnapshot out;
+  out.data_ = std::make_unique<ArmSnapshot::Data>();
+  ArmSnapshot::Data& s = *out.data_;
+  s.arm = arm;
+  s.bodies.reserve(d.bodies.size());
+  for (const Body& b : d.bodies) s.bodies.push_back(b.placement());
+  s.groups.reserve(d.groups.size());
+  for (const auto& g : d.groups) s.groups.push_back(g.box);
+  s.box = d.box;
+  s.carried = d.carried_id;
+  if (d.carried) s.carried_at = d.carried->placement();
+  return out;
+}
+
+bool CollisionWorld::armsCollide(const ArmSnapshot& first, const ArmSnapshot& second) {
+  const ArmSnapshot* snaps[kNumArms] = {&first, &second};
+  for (int a = 0; a < kNumArms; ++a)
+    DUET_THROW_UNLESS(snaps[a]->data_ && snaps[a]->data_->arm == a,
+                      "collision world: armsCollide needs a snapshot of R1, then one of R2");
+  count(kNumArms);
+  if (impl_->settings.broad_phase && !first.data_->box.overlaps(second.data_->box)) return false;
+  for (int a = 0; a < kNumArms; ++a) {
+    const ArmSnapshot::Data& s = *snaps[a]->data_;
+    ArmData& d = impl_->arms[a];
+    d.arms_pose_valid = false;
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) d.bodies[i].restore(s.bodies[i]);
+    for (std::size_t g = 0; g < d.groups.size(); ++g) d.groups[g].box = s.groups[g];
+    d.box = s.box;
+    d.carried_id = s.carried;
+    d.carried = s.carried >= 0 ? &d.carried_bodies[static_cast<std::size_t>(s.carried)] : nullptr;
+    if (d.carried) d.carried->restore(s.carried_at);
+  }
+  return impl_->armsTouch();
+}
+
 bool CollisionWorld::armsCollide(const JointVector& q1, const Attachment* attached1,
                                  const JointVector& q2, const Attachment* attached2) {
   count(kNumArms);
-  impl_->pose(robot_.arms[0], 0, q1, attached1);
-  impl_->pose(robot_.arms[1], 1, q2, attached2);
+  impl_->poseForArms(robot_.arms[0], 0, q1, attached1);
+  impl_->poseForArms(robot_.arms[1], 1, q2, attached2);
   return impl_->armsTouch();
 }
 

@@ -7,27 +7,46 @@
 #include <limits>
 #include <queue>
 #include <tuple>
-#include <unordered_map>
 
 #include "duet/core/error.hpp"
 
 namespace duet::execution {
 namespace {
 
-/// Lazily evaluated, cached raw collision answers with an optional dilation margin. The cache
-/// is tiled and a tile is allocated when first touched: a path check touches a thin band of
-/// a diagram whose full grid can be millions of cells.
+/// An n1 x n2 grid of T whose 64 x 64 tiles are allocated (filled with `init`) when first
+/// touched: searches touch a band of a diagram that can have millions of cells.
+template <class T>
+class TiledGrid {
+ public:
+  TiledGrid(std::size_t n1, std::size_t n2, const T& init)
+      : tiles2_((n2 + kTile - 1) / kTile), init_(init), tiles_(((n1 + kTile - 1) / kTile) * tiles2_) {}
+  T& at(std::size_t i, std::size_t j) {
+    auto& tile = tiles_[(i / kTile) * tiles2_ + j / kTile];
+    if (!tile) {
+      tile = std::make_unique<std::array<T, kTile * kTile>>();
+      tile->fill(init_);
+    }
+    return (*tile)[(i % kTile) * kTile + j % kTile];
+  }
+
+ private:
+  static constexpr std::size_t kTile = 64;
+  std::size_t tiles2_;
+  T init_;
+  std::vector<std::unique_ptr<std::array<T, kTile * kTile>>> tiles_;
+};
+
+/// Lazily evaluated, cached raw collision answers with an optional dilation margin.
 class CellCache {
  public:
   CellCache(std::size_t n1, std::size_t n2, const CellCollision& collides, int margin,
             std::size_t max_checks)
       : n1_(n1),
         n2_(n2),
-        tiles2_((n2 + kTile - 1) / kTile),
         collides_(collides),
         margin_(margin),
         max_checks_(max_checks),
-        tiles_(((n1 + kTile - 1) / kTile) * tiles2_) {}
+        raw_(n1, n2, kUnknown) {}
 
   /// Blocked with margin. Sets limit_reached() when the check budget runs out (then answers
   /// "blocked").
@@ -45,17 +64,10 @@ class CellCache {
   std::uint64_t checks() const { return checks_; }
 
  private:
-  static constexpr std::size_t kTile = 64;
   static constexpr signed char kUnknown = -1;
-  using Tile = std::array<signed char, kTile * kTile>;
 
   bool rawBlocked(std::size_t i, std::size_t j) {
-    auto& tile = tiles_[(i / kTile) * tiles2_ + j / kTile];
-    if (!tile) {
-      tile = std::make_unique<Tile>();
-      tile->fill(kUnknown);
-    }
-    signed char& c = (*tile)[(i % kTile) * kTile + j % kTile];
+    signed char& c = raw_.at(i, j);
     if (c == kUnknown) {
       if (checks_ >= max_checks_) {
         limit_reached_ = true;
@@ -66,11 +78,11 @@ class CellCache {
     }
     return c == 1;
   }
-  std::size_t n1_, n2_, tiles2_;
+  std::size_t n1_, n2_;
   const CellCollision& collides_;
   int margin_;
   std::size_t max_checks_;
-  std::vector<std::unique_ptr<Tile>> tiles_;
+  TiledGrid<signed char> raw_;
   std::uint64_t checks_ = 0;
   bool limit_reached_ = false;
 };
@@ -117,33 +129,36 @@ CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<d
     return std::max(end1 - (t1[i] - t1.front()), end2 - (t2[j] - t2.front()));
   };
   const std::size_t cells = n1 * n2;
-  // Search state only for the cells reached (the full grid can be millions of cells).
+  // Search state, tiled: only the tiles of cells reached exist.
   struct Node {
     double g = std::numeric_limits<double>::infinity();
-    std::size_t parent = 0;
+    std::uint8_t move = 0;  // how it was reached: 1 arm 1 advanced, 2 arm 2, 3 both
     bool closed = false;
   };
-  std::unordered_map<std::size_t, Node> nodes;
-  nodes.reserve(1u << 12);
-  // (f, -g, index): smallest f first; among equal f the deeper node; then the smaller index.
+  TiledGrid<Node> nodes(n1, n2, Node{});
+  // (f, left, index): smallest f first; among equal f the cell with the least own time left to
+  // both arms (an arm with slack may lag at no cost, so many cells share f: this goes through
+  // them towards the goal first); then the index.
   using Entry = std::tuple<double, double, std::size_t>;
+  const auto left = [&](std::size_t i, std::size_t j) {
+    return (end1 - (t1[i] - t1.front())) + (end2 - (t2[j] - t2.front()));
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  nodes[0].g = 0.0;
-  nodes[0].parent = cells;
-  open.emplace(h(0, 0), -0.0, 0);
+  nodes.at(0, 0).g = 0.0;
+  open.emplace(h(0, 0), left(0, 0), 0);
   const std::size_t goal = cells - 1;
   bool reached = false;
   while (!open.empty()) {
-    const auto [f, neg_g, idx] = open.top();
+    const std::size_t idx = std::get<2>(open.top());
     open.pop();
-    Node& node = nodes[idx];
+    const std::size_t i = idx / n2, j = idx % n2;
+    Node& node = nodes.at(i, j);
     if (node.closed) continue;
     node.closed = true;
     if (idx == goal) {
       reached = true;
       break;
     }
-    const std::size_t i = idx / n2, j = idx % n2;
     const double gi = node.g;
     const std::array<std::array<std::size_t, 2>, 3> moves{{{1, 0}, {0, 1}, {1, 1}}};
     for (const auto& mv : moves) {
@@ -151,26 +166,27 @@ CoordinationResult coordinate(const std::vector<double>& t1, const std::vector<d
       if (a >= n1 || b >= n2) continue;
       if (!mv[0] && !canWait(rest1, i, n1)) continue;  // arm 1 would stop mid-segment
       if (!mv[1] && !canWait(rest2, j, n2)) continue;  // arm 2 would stop mid-segment
-      const std::size_t nidx = a * n2 + b;
       const double d1 = mv[0] ? t1[a] - t1[i] : 0.0;
       const double d2 = mv[1] ? t2[b] - t2[j] : 0.0;
       const double ng = gi + std::max(d1, d2);
-      auto it = nodes.find(nidx);
-      if (it != nodes.end() && (it->second.closed || ng >= it->second.g)) continue;
+      Node& next = nodes.at(a, b);
+      if (next.closed || ng >= next.g) continue;
       if (cache.blocked(a, b)) continue;
-      Node& next = it != nodes.end() ? it->second : nodes[nidx];
       next.g = ng;
-      next.parent = idx;
-      open.emplace(ng + h(a, b), -ng, nidx);
+      next.move = static_cast<std::uint8_t>(mv[0] + 2 * mv[1]);
+      open.emplace(ng + h(a, b), left(a, b), a * n2 + b);
     }
     if (cache.limitReached()) break;
   }
   if (!reached) return finish();
   result.found = true;
-  for (std::size_t idx = goal; idx != cells; idx = nodes[idx].parent) {
-    result.path.push_back({idx / n2, idx % n2});
-    result.times.push_back(nodes[idx].g);
-    if (idx == 0) break;
+  for (std::size_t i = n1 - 1, j = n2 - 1;;) {
+    const Node& node = nodes.at(i, j);
+    result.path.push_back({i, j});
+    result.times.push_back(node.g);
+    if (i == 0 && j == 0) break;
+    if (node.move & 1) --i;
+    if (node.move & 2) --j;
   }
   std::reverse(result.path.begin(), result.path.end());
   std::reverse(result.times.begin(), result.times.end());

@@ -90,6 +90,12 @@ const char* coordinationName(Coordination coordination) {
 
 TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
                    const ArmsCollide& arms_collide, const ExecutionSettings& settings) {
+  return timePlan(robot, plan, arms_collide, settings, StepCells{});
+}
+
+TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
+                   const ArmsCollide& arms_collide, const ExecutionSettings& settings,
+                   const StepCells& step_cells) {
   TimedPlan out;
   std::array<ArmState, kNumArms> state;
   for (int a = 0; a < kNumArms; ++a) state[a].q = robot.arms[a].home;
@@ -153,12 +159,20 @@ TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
         // Both timings lie on the same grid (t = i * sample_period), so every diagram move
         // runs each moving arm on its own profile; waits only at rest samples (waypoints).
         const std::vector<bool> rest1 = A.timing.restSamples(), rest2 = B.timing.restSamples();
-        CoordinationResult r = coordinate(A.timing.t, B.timing.t, rest1, rest2, collides, cs);
+        CellCollision search_cells = collides;
+        std::vector<const collision::Attachment*> held1(n1), held2(n2);  // outlive search_cells
+        if (step_cells) {
+          for (std::size_t i = 0; i < n1; ++i) held1[i] = A.attachedAt(i);
+          for (std::size_t j = 0; j < n2; ++j) held2[j] = B.attachedAt(j);
+          search_cells = step_cells(A.timing.q, held1, B.timing.q, held2);
+        }
+        CoordinationResult r =
+            coordinate(A.timing.t, B.timing.t, rest1, rest2, search_cells, cs);
         std::string margin_note;
         if (!r.found && cs.margin_cells > 0) {
           CoordinationSettings bare = cs;
           bare.margin_cells = 0;
-          r = coordinate(A.timing.t, B.timing.t, rest1, rest2, collides, bare);
+          r = coordinate(A.timing.t, B.timing.t, rest1, rest2, search_cells, bare);
           if (r.found) margin_note = " (without the safety margin)";
         }
         if (r.found) {

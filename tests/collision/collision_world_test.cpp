@@ -312,6 +312,48 @@ TEST(CollisionWorld, BroadPhaseAgreesWithFclEverywhere) {
   EXPECT_GT(touching, 30);
 }
 
+// Snapshots answer armsCollide as posing both arms does, in any order of reuse, carrying or not;
+// and repeated configurations (armsCollide keeps an arm posed) change nothing either.
+TEST(CollisionWorld, SnapshotsAndReposeGiveTheSameArmsCollide) {
+  const robot::RobotModel robot = io::loadRobot("dual_ur5");
+  scene::Scene scene;
+  scene.objects.push_back(cylinder("O1", 0.6, 0.0, 0.07, 0.03, 0.14));
+  CollisionWorld world(robot, scene), fresh(robot, scene);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Attachment held{0, translation(0.0, 0.0, 0.1)};
+  std::vector<JointVector> q1, q2;
+  for (int i = 0; i < 40; ++i) {
+    JointVector a = robot.arms[0].home, b = robot.arms[1].home;
+    for (int j = 0; j < 6; ++j) {
+      a[j] += 1.5 * u(rng);
+      b[j] += 1.5 * u(rng);
+    }
+    q1.push_back(a);
+    q2.push_back(b);
+  }
+  std::vector<ArmSnapshot> s1, s2;
+  for (std::size_t i = 0; i < q1.size(); ++i) {
+    s1.push_back(world.snapshot(0, q1[i], i % 2 ? &held : nullptr));
+    s2.push_back(world.snapshot(1, q2[i], i % 3 ? nullptr : &held));
+  }
+  int touching = 0;
+  for (std::size_t i = 0; i < q1.size(); ++i)
+    for (std::size_t j = 0; j < q2.size(); ++j) {
+      const bool expected =
+          fresh.armsCollide(q1[i], i % 2 ? &held : nullptr, q2[j], j % 3 ? nullptr : &held);
+      ASSERT_EQ(world.armsCollide(s1[i], s2[j]), expected) << i << " " << j;
+      ASSERT_EQ(world.armsCollide(q1[i], i % 2 ? &held : nullptr, q2[j], j % 3 ? nullptr : &held),
+                expected)
+          << i << " " << j;
+      world.checkState(0, q1[j % q1.size()]);  // other poses in between must not leak
+      touching += expected;
+    }
+  EXPECT_GT(touching, 20);
+  EXPECT_LT(touching, 1500);
+  EXPECT_THROW(world.armsCollide(s2[0], s1[0]), Error);
+}
+
 // Padding: an obstacle 2 mm from the capsule's surface is a hit with the default 2.5 mm padding
 // and a miss without; a carried object resting on the table is checked against the exact table.
 TEST(CollisionWorld, PaddingInflatesObstaclesButNotTheTableForCarriedObjects) {

@@ -47,6 +47,22 @@ struct CollisionSettings {
   double certify_margin = 0.0005;
 };
 
+/// One arm posed once (its bodies' placements and what it carries), for many arm-against-arm
+/// tests of the same configuration, as a coordination diagram makes (CollisionWorld::snapshot).
+class ArmSnapshot {
+ public:
+  ArmSnapshot();
+  ~ArmSnapshot();
+  ArmSnapshot(ArmSnapshot&&) noexcept;
+  ArmSnapshot& operator=(ArmSnapshot&&) noexcept;
+  bool empty() const { return !data_; }
+
+ private:
+  friend class CollisionWorld;
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
 /// FCL-backed collision queries for one arm at a time (and arm against arm), over the initial
 /// scene. Owns FCL's footguns: transforms and bounding boxes are refreshed before each query,
 /// results cleared, and collision checks counted per instance and arm. Calls for different arms
@@ -90,6 +106,12 @@ class CollisionWorld {
   /// True when the two arms (hands, carried objects included) touch each other.
   bool armsCollide(const JointVector& q1, const Attachment* attached1, const JointVector& q2,
                    const Attachment* attached2);
+
+  /// Arm `arm` posed at `q` (carrying `attached`), kept for armsCollide below.
+  ArmSnapshot snapshot(ArmId arm, const JointVector& q, const Attachment* attached = nullptr);
+  /// armsCollide for snapshots of R1 (`first`) and R2 (`second`) taken from this world: the
+  /// same answer without posing either arm again.
+  bool armsCollide(const ArmSnapshot& first, const ArmSnapshot& second);
 
   /// Collision checks (one per configuration tested) made by this instance: in all, and for
   /// arm `arm` alone (armsCollide counts for neither arm).

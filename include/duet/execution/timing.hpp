@@ -32,7 +32,21 @@ using ArmsCollide =
 TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
                    const ArmsCollide& arms_collide, const ExecutionSettings& settings = {});
 
-/// The same with CollisionWorld::armsCollide as the predicate.
+/// Builds the cell test of one step's coordination diagram (sample i of R1's action against
+/// sample j of R2's) from both actions' samples and what each carries at each sample: lets a
+/// world pose every sample once, however many cells test it.
+using StepCells = std::function<std::function<bool(std::size_t i, std::size_t j)>(
+    const std::vector<JointVector>& q1, const std::vector<const collision::Attachment*>& held1,
+    const std::vector<JointVector>& q2, const std::vector<const collision::Attachment*>& held2)>;
+
+/// timePlan with `step_cells` for the coordination diagram's search (the other tests use
+/// `arms_collide`); both must give the same answers.
+TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
+                   const ArmsCollide& arms_collide, const ExecutionSettings& settings,
+                   const StepCells& step_cells);
+
+/// The same with CollisionWorld::armsCollide as the predicate (and its snapshots for the
+/// diagram search).
 TimedPlan timePlan(collision::CollisionWorld& world, const task::Plan& plan,
                    const ExecutionSettings& settings = {});
 
