@@ -3,7 +3,8 @@
 // io::generateScene. Every (arm, object) pair is queried once with nothing gone, as the task
 // graph does: a grasp for targets, a removal otherwise. Prints a table; options:
 //   planner_bench [--scenes N] [--seed S] [--planners mcr,rrtconnect] [--roadmap-size N]
-//                 [--k K] [--range RAD] [--resolution RAD] [--k-grasp K] [--shortcut 0|1]
+//                 [--k K] [--range RAD] [--resolution RAD] [--roadmap-resolution RAD]
+//                 [--k-grasp K] [--shortcut 0|1]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     if (key == "--k") base.k_neighbors = std::atoi(value.c_str());
     if (key == "--range") base.sample_half_range = std::atof(value.c_str());
     if (key == "--resolution") base.resolution = std::atof(value.c_str());
+    if (key == "--roadmap-resolution") base.roadmap_resolution = std::atof(value.c_str());
     if (key == "--shortcut") shortcut = value != "0";
     if (key == "--seed") seed0 = std::strtoull(value.c_str(), nullptr, 10);
     if (key == "--planners") {

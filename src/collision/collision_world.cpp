@@ -299,7 +299,8 @@ struct CollisionWorld::Impl {
   }
 
   /// First fixed collision of the posed arm; `what` gets its description when given.
-  bool fixedCollision(ArmId arm, std::string* what) {
+  /// With `bodies` false only the carried object's fixed collisions (checkCarriedMotion).
+  bool fixedCollision(ArmId arm, std::string* what, bool bodies = true) {
     ArmData& d = arms[arm];
     const int n_cells = static_cast<int>(cells.size());
     const auto describe = [&](const std::string& text) {
@@ -311,6 +312,7 @@ struct CollisionWorld::Impl {
     };
     const bool bp = settings.broad_phase;  // group boxes are broad phase too
     for (const auto& g : d.groups) {
+      if (!bodies) break;
       for (int c = 0; c < n_cells; ++c) {
         if (bp && !g.box.overlaps(cells[c].box)) continue;
         for (int i : g.members)
@@ -332,6 +334,7 @@ struct CollisionWorld::Impl {
         return nullptr;
       };
       for (const auto& g : d.groups) {
+        if (!bodies) break;
         if (bp && !g.box.overlaps(d.parked_box)) continue;
         for (int i : g.members)
           if (const Body* p = parkedHit(d.bodies[i]))
@@ -343,6 +346,7 @@ struct CollisionWorld::Impl {
           return describe("carried object vs the other arm at home ('" + p->name + "')");
     }
     for (const auto& sg : d.self_groups) {
+      if (!bodies) break;
       const Body& x = d.bodies[sg.i];
       if (bp && !x.box.overlaps(d.groups[sg.group].box)) continue;
       for (int j : sg.js)
@@ -363,14 +367,15 @@ struct CollisionWorld::Impl {
     return false;
   }
 
-  void removableHits(ArmId arm, ObjectSet& hits) {
+  /// With `bodies` false only what the carried object hits.
+  void removableHits(ArmId arm, ObjectSet& hits, bool bodies = true) {
     ArmData& d = arms[arm];
     for (int o = 0; o < static_cast<int>(removable.size()); ++o) {
       if (o == d.carried_id || hits.test(o)) continue;
       const Body& obj = removable[o];
       if (settings.broad_phase && !d.box.overlaps(obj.box)) continue;
       bool hit = d.carried && collide(*d.carried, obj);
-      for (std::size_t g = 0; !hit && g < d.groups.size(); ++g) {
+      for (std::size_t g = 0; bodies && !hit && g < d.groups.size(); ++g) {
         if (settings.broad_phase && !d.groups[g].box.overlaps(obj.box)) continue;
         for (int i : d.groups[g].members)
           if ((hit = collide(d.bodies[i], obj))) break;
@@ -685,9 +690,19 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
   return out;
 }
 
+CheckResult CollisionWorld::checkCarriedMotion(ArmId arm, const JointVector& a,
+                                               const JointVector& b, double resolution,
+                                               const Attachment& attached, bool stop_on_fixed) {
+  DUET_THROW_UNLESS(resolution > 0.0 && std::isfinite(resolution),
+                    "collision world: motion resolution must be positive");
+  DUET_THROW_UNLESS(a.size() == b.size(), "collision world: motion ends differ in size");
+  const double span = a.size() == 0 ? 0.0 : (b - a).cwiseAbs().maxCoeff();
+  return sampleMotion(arm, a, b, span / resolution, &attached, stop_on_fixed, false);
+}
+
 CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const JointVector& b,
                                          double steps, const Attachment* attached,
-                                         bool stop_on_fixed) {
+                                         bool stop_on_fixed, bool bodies) {
   DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
   const int segments = a.size() == 0 ? 0 : static_cast<int>(std::ceil(std::max(0.0, steps - 1e-9)));
   CheckResult out;
@@ -698,8 +713,8 @@ CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const 
     if (i == segments) s = b;  // exact end
     count(arm);
     impl_->pose(robot_.arms[arm], arm, s, attached);
-    if (!out.fixed_collision) out.fixed_collision = impl_->fixedCollision(arm, nullptr);
-    impl_->removableHits(arm, out.hits);
+    if (!out.fixed_collision) out.fixed_collision = impl_->fixedCollision(arm, nullptr, bodies);
+    impl_->removableHits(arm, out.hits, bodies);
     if (out.fixed_collision && stop_on_fixed) break;
   }
   return out;

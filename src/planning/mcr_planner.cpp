@@ -197,7 +197,8 @@ struct McrPlanner::Impl {
   void evaluateRoadmapEdge(ArmId arm, Roadmap& rm, Edge& e) {
     const auto r =
         world.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
-                          rm.q[static_cast<std::size_t>(e.v)], settings.resolution, nullptr, true);
+                          rm.q[static_cast<std::size_t>(e.v)], settings.roadmap_resolution, nullptr,
+                          true);
     e.state = r.fixed_collision ? kInvalid : kValid;
     e.label = r.hits;
     ++rm.stats.edges_evaluated;
@@ -402,7 +403,7 @@ struct McrPlanner::Impl {
     bool evaluateEdge(std::uint64_t token, ObjectSet& label) {
       const std::uint64_t type = typeOf(token);
       const int c = candOf(token), i = vertOf(token);
-      const double res = impl.settings.resolution;
+      const double res = impl.settings.roadmap_resolution;
       PlanningWorld& w = impl.world;
       const auto apply = [&](const collision::CheckResult& r, std::uint8_t& state, ObjectSet& l) {
         state = r.fixed_collision ? kInvalid : kValid;
@@ -439,11 +440,20 @@ struct McrPlanner::Impl {
               conn.state, conn.label);
         }
         case kCarry: {
-          const Edge& e = rm.edges[static_cast<std::size_t>(i)];
+          // The arm's part is the roadmap edge's label (same motion, same samples): only the
+          // carried object is checked.
+          Edge& e = rm.edges[static_cast<std::size_t>(i)];
+          if (e.state == kUnknown) impl.evaluateRoadmapEdge(arm, rm, e);
           auto& slot = oc->carry[static_cast<std::size_t>(cc.carry_class)][i];
-          return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
-                                     rm.q[static_cast<std::size_t>(e.v)], res, att, true),
-                       slot.state, slot.label);
+          if (e.state == kInvalid) {
+            slot.state = kInvalid;
+            return false;
+          }
+          collision::CheckResult r =
+              w.checkCarriedMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
+                                   rm.q[static_cast<std::size_t>(e.v)], res, *att, true);
+          r.hits |= e.label;
+          return apply(r, slot.state, slot.label);
         }
         default:
           label.reset();
@@ -775,7 +785,8 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     std::vector<ObjectSet> l(labels.begin() + static_cast<std::ptrdiff_t>(a),
                              labels.begin() + static_cast<std::ptrdiff_t>(b));
     if (settings.shortcut)
-      detail::shortcut(world, q.arm, p, l, att, cover, keep, settings.resolution, &cert_checks);
+      detail::shortcut(world, q.arm, p, l, att, cover, keep, settings.roadmap_resolution,
+                       &cert_checks);
     if (!out.empty()) p.erase(p.begin());
     out.insert(out.end(), p.begin(), p.end());
     out_labels.insert(out_labels.end(), l.begin(), l.end());

@@ -35,7 +35,8 @@ void seedOmplOnce(std::uint64_t seed) {
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
                                                  std::unique_ptr<PlanningWorld> world) {
   DUET_THROW_UNLESS(world, "makeMotionPlanner: no world");
-  DUET_THROW_UNLESS(settings.resolution > 0.0, "planner settings: resolution must be positive");
+  DUET_THROW_UNLESS(settings.resolution > 0.0 && settings.roadmap_resolution > 0.0,
+                    "planner settings: resolution and roadmap_resolution must be positive");
   DUET_THROW_UNLESS(settings.k_neighbors > 0 && settings.roadmap_size >= 0,
                     "planner settings: k_neighbors must be positive, roadmap_size non-negative");
   seedOmplOnce(settings.seed);

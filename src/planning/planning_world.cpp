@@ -42,6 +42,12 @@ class CollisionPlanningWorld final : public PlanningWorld {
                                      bool stop_on_fixed) override {
     return world_.checkMotion(arm, a, b, resolution, attached, stop_on_fixed);
   }
+  collision::CheckResult checkCarriedMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                                            double resolution,
+                                            const collision::Attachment& attached,
+                                            bool stop_on_fixed) override {
+    return world_.checkCarriedMotion(arm, a, b, resolution, attached, stop_on_fixed);
+  }
   collision::CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
                                        const collision::Attachment* attached,
                                        bool stop_on_fixed) override {

@@ -18,7 +18,8 @@ PlannerSettings settingsFor(PlannerKind kind) {
   PlannerSettings s;
   s.kind = kind;
   s.seed = 7;
-  s.resolution = 0.01;
+  s.resolution = 0.01;  // the disc world's discs are 2-6 cm across
+  s.roadmap_resolution = 0.01;
   s.roadmap_size = 800;
   s.k_neighbors = 10;
   s.rrt_range = 0.3;

@@ -93,6 +93,14 @@ class CollisionWorld {
   CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b, double resolution,
                           const Attachment* attached = nullptr, bool stop_on_fixed = true);
 
+  /// checkMotion for what carrying `attached` adds: only the carried object's collisions
+  /// (table, cell, fixed and removable objects, the parked arm, the arm's own links). With the
+  /// answer of checkMotion for the same motion and resolution without it, the union is
+  /// checkMotion's answer with it, at about half the cost.
+  CheckResult checkCarriedMotion(ArmId arm, const JointVector& a, const JointVector& b,
+                                 double resolution, const Attachment& attached,
+                                 bool stop_on_fixed = true);
+
   /// The straight motion from `a` to `b` checked continuously, by conservative advancement:
   /// from each sample the motion advances only as far as the clearance of every body to
   /// everything not yet reported allows, using per-body, per-joint bounds on how far a body
@@ -128,7 +136,7 @@ class CollisionWorld {
 
  private:
   CheckResult sampleMotion(ArmId arm, const JointVector& a, const JointVector& b, double steps,
-                           const Attachment* attached, bool stop_on_fixed);
+                           const Attachment* attached, bool stop_on_fixed, bool bodies = true);
 
   void count(int slot) {
     checks_[static_cast<std::size_t>(slot)].n.fetch_add(1, std::memory_order_relaxed);

@@ -33,6 +33,15 @@ class PlanningWorld {
                                              double resolution,
                                              const collision::Attachment* attached,
                                              bool stop_on_fixed) = 0;
+  /// As collision::CollisionWorld::checkCarriedMotion: what carrying `attached` adds to the
+  /// motion's checkMotion answer without it. The default answers checkMotion with it (a
+  /// superset, as good for a label).
+  virtual collision::CheckResult checkCarriedMotion(ArmId arm, const JointVector& a,
+                                                    const JointVector& b, double resolution,
+                                                    const collision::Attachment& attached,
+                                                    bool stop_on_fixed) {
+    return checkMotion(arm, a, b, resolution, &attached, stop_on_fixed);
+  }
   /// As collision::CollisionWorld::certifyMotion: a check of the straight motion fine enough
   /// that a motion certified free is free everywhere in between. The default samples with
   /// checkMotion at resolution 0.0025 (for test worlds without a displacement bound).
