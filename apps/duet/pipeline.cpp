@@ -43,6 +43,7 @@ void planGeometric(GeometricRun& run, const PipelineOptions& options) {
   planning::PlannerSettings planner_settings;
   planner_settings.kind = planning::parsePlannerKind(options.planner);
   planner_settings.seed = options.seed.value_or(run.scene.seed);
+  if (run.robot.roadmap_size > 0) planner_settings.roadmap_size = run.robot.roadmap_size;
   auto planner = planning::makeMotionPlanner(planner_settings, *run.world);
 
   task::TaskSettings settings;

@@ -389,7 +389,7 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
   }
   Reader reader{file};
   if (!root.IsMap()) fail(file, root, "(top level)", "expected a map, got " + describe(root));
-  reader.allowOnly(root, "", {"name", "urdf", "table_link", "lift_height", "arms"});
+  reader.allowOnly(root, "", {"name", "urdf", "table_link", "lift_height", "roadmap_size", "arms"});
 
   RobotModel model;
   model.source = file;
@@ -398,6 +398,13 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
     model.lift_height = reader.number(root["lift_height"], "lift_height");
     if (model.lift_height < 0)
       fail(file, root["lift_height"], "lift_height", "expected a number >= 0 (m)");
+  }
+
+  if (root["roadmap_size"]) {
+    const double n = reader.number(root["roadmap_size"], "roadmap_size");
+    if (!(n >= 1 && n <= 100000 && n == std::floor(n)))
+      fail(file, root["roadmap_size"], "roadmap_size", "expected a whole number in [1, 100000]");
+    model.roadmap_size = static_cast<int>(n);
   }
 
   const YAML::Node urdf_node = reader.required(root, "", "urdf");

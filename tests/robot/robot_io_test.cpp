@@ -80,6 +80,8 @@ TEST(RobotIo, PlanarDualLoads) {
   }
   EXPECT_NEAR(model.table.x_min, 0.1, 1e-12);
   EXPECT_NEAR(model.table.y_max, 0.6, 1e-12);
+  EXPECT_EQ(model.roadmap_size, 600);                  // its plane is crowded
+  EXPECT_EQ(loadRobot("dual_ur5").roadmap_size, 0);  // the planner's default
 }
 
 TEST(RobotIo, Errors) {
@@ -105,6 +107,11 @@ TEST(RobotIo, Errors) {
               "not a valid URDF");
   expectError(writeFile("unknown_key.yaml", description("", "colour: red\n")), "unknown_key.yaml:2",
               "key 'colour': unknown key");
+  expectError(writeFile("roadmap.yaml", description("", "roadmap_size: 2.5\n")), "roadmap.yaml:2",
+              "key 'roadmap_size': expected a whole number");
+  EXPECT_EQ(loadRobot(writeFile("roadmap_ok.yaml", description("", "roadmap_size: 450\n")))
+                .roadmap_size,
+            450);
   expectError(writeFile("unknown_link.yaml", description("    cell_exclusions: [[R1_base_link, "
                                                          "nope]]\n")),
               "unknown_link.yaml", "arms.R1.cell_exclusions");

@@ -95,6 +95,10 @@ struct RobotModel {
   /// a robot whose tool cannot leave its plane (the planar dual arm). Optional key
   /// `lift_height` of the robot description.
   double lift_height = 0.08;
+  /// Roadmap vertices per arm this cell needs for mcr (optional key `roadmap_size`; 0: the
+  /// planner's default). The planar dual arm, whose whole workspace is the objects' plane,
+  /// needs more than the UR5s above their table.
+  int roadmap_size = 0;
 
   /// Index of the arm named `name`, or -1.
   int armIndex(const std::string& name) const;
