@@ -9,8 +9,8 @@ table_link: table
 # The TCP cannot leave its plane: a grasped box is carried at grasp height (no lift).
 lift_height: 0
 # Every object lies in the arms' plane, so C-space is crowded: mcr needs a denser roadmap than
-# its default (with 300 vertices Fig. 1 comes out with two removals instead of the paper's one).
-roadmap_size: 600
+# its default (with 300 vertices Fig. 1 came out with two removals instead of the paper's one).
+roadmap_size: 800
 arms:
   R1:
     base_link: R1_base_link

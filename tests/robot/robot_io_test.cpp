@@ -80,7 +80,7 @@ TEST(RobotIo, PlanarDualLoads) {
   }
   EXPECT_NEAR(model.table.x_min, 0.1, 1e-12);
   EXPECT_NEAR(model.table.y_max, 0.6, 1e-12);
-  EXPECT_EQ(model.roadmap_size, 600);                  // its plane is crowded
+  EXPECT_EQ(model.roadmap_size, 800);                  // its plane is crowded
   EXPECT_EQ(loadRobot("dual_ur5").roadmap_size, 0);  // the planner's default
 }
 

@@ -40,7 +40,7 @@ struct PlannerSettings {
   int k_neighbors = 8;     ///< k-nearest edges of each vertex
   /// Roadmap vertices each grasp's pre-grasp and lift configurations connect to (plus home,
   /// resp. drop, always).
-  int k_grasp_neighbors = 3;
+  int k_grasp_neighbors = 5;
   int densify_samples = 300;  ///< samples added when a query fails to connect
   int max_densify_rounds = 2;
   /// Samples are drawn from the joint limits intersected with home +- this (rad); the grasp
