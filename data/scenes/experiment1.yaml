@@ -1,6 +1,6 @@
 # Experiment 1 of the paper (section V, Fig. 2): targets O1, O2, removable O3-O7 (docs/experiments.md).
 # Laid out by scripts/design_scene.py (search experiment1, seed 11); score 3.0 against the paper's narrative.
-# differs: O2/R2: want ['O1'], got ['O1', 'O6']
+# differs: O2/R2: want ['O1'], got ['O3', 'O7'] (as small as ['O1', 'O6'], without the other target)
 # differs: O3/R2: want ['O2'], got ['O7']
 name: experiment1
 robot: dual_ur5
