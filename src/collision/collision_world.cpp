@@ -117,8 +117,8 @@ struct Body {
   std::string name;
   Shape shape;
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  int link = -1;                   // index into the arm's links; -1: static (world)
-  Pose origin = Pose::Identity();  // link <- shape (world <- shape when static)
+  int link = -1;                   // arm bodies: the joint whose frame carries it; -1: static
+  Pose origin = Pose::Identity();  // that joint's frame <- shape (world <- shape when static)
   detail::BoundingCapsule bound;   // in the shape frame
   Eigen::Vector3d link_a = Eigen::Vector3d::Zero(), link_b = Eigen::Vector3d::Zero();  // in link
   // Current world placement (static bodies: set once).
@@ -185,7 +185,10 @@ Body makeBody(std::string name, const Shape& shape, double shrink, int link, con
 }
 
 struct ArmData {
-  std::vector<Pose> link_poses;
+  std::vector<Pose> joint_frames;  // per joint, after its rotation (robot::jointFrames)
+  Pose base_pose = Pose::Identity();
+  int tip_joint = -1;
+  Pose joint_T_tcp = Pose::Identity();  // the tip joint's frame <- TCP
   std::vector<Body> bodies;
   std::vector<char> holds;          // body rigid with the hand: never checked vs the carried object
   std::vector<char> cell_excluded;  // bodies x cells
@@ -274,12 +277,12 @@ struct CollisionWorld::Impl {
                                                    ": expected " + std::to_string(model.dof()) +
                                                    " joint values, got " +
                                                    std::to_string(q.size()));
-    robot::forwardKinematics(model, q.data(), d.link_poses.data());
+    robot::jointFrames(model, q.data(), d.joint_frames.data());
     d.box = Aabb{};
     for (auto& g : d.groups) g.box = Aabb{};
     for (std::size_t i = 0; i < d.bodies.size(); ++i) {
-      Body& body = d.bodies[i];
-      body.placeOn(d.link_poses[body.link]);
+      Body& body = d.bodies[i];  // its link is a joint index here, its origin joint <- shape
+      body.placeOn(body.link < 0 ? d.base_pose : d.joint_frames[body.link]);
       d.groups[d.group_of[i]].box.extend(body.box);
     }
     for (const auto& g : d.groups) d.box.extend(g.box);
@@ -292,7 +295,8 @@ struct CollisionWorld::Impl {
               " is not a removable object of the scene");
       d.carried = &d.carried_bodies[attached->object];
       d.carried_id = attached->object;
-      const Pose world_T_tcp = d.link_poses[model.tip] * model.tip_to_tcp;
+      const Pose world_T_tcp =
+          (d.tip_joint < 0 ? d.base_pose : d.joint_frames[d.tip_joint]) * d.joint_T_tcp;
       d.carried->place(world_T_tcp * attached->tcp_T_object);
       d.box.extend(d.carried->box);
     }
@@ -538,14 +542,22 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
   for (int a = 0; a < kNumArms; ++a) {
     const robot::ArmModel& model = robot.arms[a];
     ArmData& d = m.arms[a];
-    d.link_poses.assign(model.links.size(), Pose::Identity());
+    d.joint_frames.assign(static_cast<std::size_t>(model.dof()), Pose::Identity());
+    d.base_pose = model.base_pose;
+    if (model.tip >= 0) {
+      const auto& tip = model.links[static_cast<std::size_t>(model.tip)];
+      d.tip_joint = tip.joint;
+      d.joint_T_tcp = tip.offset * model.tip_to_tcp;
+    }
     d.sample = JointVector::Zero(model.dof());
     const int n_bodies = static_cast<int>(model.bodies.size());
     for (const auto& b : model.bodies) {
       DUET_THROW_UNLESS(b.link >= 0 && b.link < static_cast<int>(model.links.size()),
                         "collision world: body '" + b.name + "' of arm " + model.name +
                             " names no link of the arm");
-      d.bodies.push_back(makeBody(b.name, b.shape, 0.0, b.link, b.origin));
+      // Placed on its link's joint frame directly: no link poses per check.
+      const auto& link = model.links[static_cast<std::size_t>(b.link)];
+      d.bodies.push_back(makeBody(b.name, b.shape, 0.0, link.joint, link.offset * b.origin));
       // The hand: every link the last joint moves rigidly (the flange, palm, fingers, TCP).
       const int joint = model.links[b.link].joint;
       d.holds.push_back(model.dof() > 0 && joint == model.dof() - 1);

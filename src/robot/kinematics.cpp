@@ -28,7 +28,7 @@ inline void rotateAbout(Pose& frame, const Eigen::Vector3d& axis, double angle) 
 }
 
 /// World frames of every joint (after its rotation) into `frames` (arm.dof() entries).
-inline void jointFrames(const ArmModel& arm, const double* q, Pose* frames) noexcept {
+inline void chainFrames(const ArmModel& arm, const double* q, Pose* frames) noexcept {
   Pose current = arm.base_pose;
   const int n = std::min(arm.dof(), kMaxArmDof);
   for (int j = 0; j < n; ++j) {
@@ -182,7 +182,7 @@ bool dampedLeastSquares(const ArmModel& arm, const Pose& target, JointVector& q,
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxArmDof> jac(6, n);
   const Pose& tcp_offset = arm.tip_to_tcp;
   for (int it = 0; it < settings.numeric_iterations; ++it) {
-    jointFrames(arm, q.data(), frames.data());
+    chainFrames(arm, q.data(), frames.data());
     const Pose tcp = linkPose(arm, frames.data(), arm.tip) * tcp_offset;
     Eigen::Matrix<double, 6, 1> err;
     err.head<3>() = target.translation() - tcp.translation();
@@ -243,22 +243,26 @@ std::vector<JointVector> numericInverse(const ArmModel& arm, const Pose& world_T
 
 }  // namespace
 
+void jointFrames(const ArmModel& arm, const double* q, Pose* frames) noexcept {
+  chainFrames(arm, q, frames);
+}
+
 void forwardKinematics(const ArmModel& arm, const double* q, Pose* link_poses) noexcept {
   std::array<Pose, kMaxArmDof> frames;
-  jointFrames(arm, q, frames.data());
+  chainFrames(arm, q, frames.data());
   const int n_links = static_cast<int>(arm.links.size());
   for (int i = 0; i < n_links; ++i) link_poses[i] = linkPose(arm, frames.data(), i);
 }
 
 Pose flangePose(const ArmModel& arm, const JointVector& q) {
   std::array<Pose, kMaxArmDof> frames;
-  jointFrames(arm, q.data(), frames.data());
+  chainFrames(arm, q.data(), frames.data());
   return linkPose(arm, frames.data(), arm.tip);
 }
 
 Pose tcpPose(const ArmModel& arm, const double* q) noexcept {
   std::array<Pose, kMaxArmDof> frames;
-  jointFrames(arm, q, frames.data());
+  chainFrames(arm, q, frames.data());
   return linkPose(arm, frames.data(), arm.tip) * arm.tip_to_tcp;
 }
 

@@ -11,6 +11,11 @@ namespace duet::robot {
 /// (arm.dof() values). Allocation-free.
 void forwardKinematics(const ArmModel& arm, const double* q, Pose* link_poses) noexcept;
 
+/// World frames of every joint of `arm` after its rotation (arm.dof() entries) at joint values
+/// `q`: link l's pose is frames[links[l].joint] * links[l].offset (base_pose for joint -1).
+/// Allocation-free; cheaper than forwardKinematics when the link poses are not needed.
+void jointFrames(const ArmModel& arm, const double* q, Pose* frames) noexcept;
+
 /// World pose of the flange (tip link).
 Pose flangePose(const ArmModel& arm, const JointVector& q);
 /// World pose of the grasp frame (TCP).
