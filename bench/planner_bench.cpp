@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
   const robot::RobotModel robot = io::loadRobot("dual_ur5");
   std::map<std::string, std::vector<Sample>> samples;
   std::map<std::string, std::vector<double>> build_s;
+  double roadmap_s = 0.0, roadmap_checks = 0.0;  // mcr: roadmap construction alone, summed
+  int roadmaps = 0;
   // Per query key (scene, arm, object): set size by planner.
   std::map<std::string, std::map<std::string, int>> by_query;
   for (int s = 0; s < scenes; ++s) {
@@ -95,6 +97,13 @@ int main(int argc, char** argv) {
       }
       build_s[name].push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if (auto* mcr = dynamic_cast<planning::McrPlanner*>(planner.get()))
+        for (ArmId arm = 0; arm < kNumArms; ++arm) {
+          const auto st = mcr->roadmapStats(arm);
+          roadmap_s += st.build_time_s;
+          roadmap_checks += static_cast<double>(st.build_collision_checks);
+          ++roadmaps;
+        }
       for (ArmId arm = 0; arm < kNumArms; ++arm) {
         for (ObjectId o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
           planning::MotionQuery q;
@@ -142,6 +151,9 @@ int main(int argc, char** argv) {
                 checks / static_cast<double>(v.size()), percentile(checks_v, 0.5), mean_size,
                 build, cert / static_cast<double>(v.size()));
   }
+  if (roadmaps > 0)
+    std::printf("mcr roadmap construction (part of prep_s): %.1f ms and %.0f checks per arm\n",
+                1e3 * roadmap_s / roadmaps, roadmap_checks / roadmaps);
   if (samples.count("mcr") && samples.count("rrtconnect")) {
     int both = 0, mcr_le = 0, mcr_smaller = 0, only_mcr = 0, only_rrt = 0;
     for (const auto& [key, m] : by_query) {
