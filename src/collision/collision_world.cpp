@@ -222,6 +222,7 @@ struct ArmData {
   };
   std::vector<SelfGroup> self_groups;  // self_pairs grouped by (i, group of j)
   std::vector<double> sweep;                  // per body: displacement bound of the motion
+  std::vector<double> group_sweep;            // per group: the largest of its bodies' sweeps
   double carried_sweep = 0.0;
   std::vector<double> self_sweep;     // per self pair: bound on the bodies' relative displacement
   std::vector<double> carried_rel;    // per body: the carried object's, relative to the body
@@ -435,12 +436,18 @@ struct CollisionWorld::Impl {
     // A static obstacle against every body (and the carried object); true on contact.
     const auto obstacle = [&](const Body& y, const Body* for_carried, const char* excluded,
                               int n_cells) {
+      const double margin = settings.certify_margin;
       const double g = detail::aabbGap(d.box, y.box);
-      if (g > settings.certify_margin && g >= step * d_max) return false;
-      for (std::size_t i = 0; i < d.bodies.size(); ++i)
-        if (!(excluded && excluded[i * static_cast<std::size_t>(n_cells)]) &&
-            pair(d.bodies[i], y, d.sweep[i]))
-          return true;
+      if (g > margin && g >= step * d_max) return false;
+      // A group's box bounds its bodies' clearance: skip groups that cannot shorten the step.
+      for (std::size_t k = 0; k < d.groups.size(); ++k) {
+        const double gk = detail::aabbGap(d.groups[k].box, y.box);
+        if (gk > margin && gk >= step * d.group_sweep[k]) continue;
+        for (int i : d.groups[k].members)
+          if (!(excluded && excluded[static_cast<std::size_t>(i) * static_cast<std::size_t>(n_cells)]) &&
+              pair(d.bodies[i], y, d.sweep[i]))
+            return true;
+      }
       return d.carried && pair(*d.carried, for_carried ? *for_carried : y, d.carried_sweep);
     };
     if (!out.fixed_collision) {
@@ -687,6 +694,11 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
       if (std::min(d.body_joint[p], d.body_joint[q]) < j)
         d.self_sweep[k] += (d.lever[p][jj] + d.lever[q][jj]) * dq;
     }
+  }
+  d.group_sweep.assign(d.groups.size(), 0.0);
+  for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+    double& gs = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
+    gs = std::max(gs, d.sweep[i]);
   }
   CheckResult out;
   JointVector& s = d.sample;
