@@ -121,7 +121,8 @@ int finish(const task::Plan& plan) {
   return kExitNoSolution;
 }
 
-void checkTargetsReachable(collision::CollisionWorld& world) {
+planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world) {
+  planning::KnownGrasps known;
   const auto& scene = world.scene();
   for (ObjectId target : scene.targets) {
     std::string why;
@@ -130,7 +131,9 @@ void checkTargetsReachable(collision::CollisionWorld& world) {
       const auto assigned = scene.assign.find(target);
       if (assigned != scene.assign.end() && assigned->second != arm) continue;
       std::vector<grasp::GraspReport> reports;
-      reachable = !grasp::graspCandidates(world, arm, target, {}, &reports).empty();
+      auto candidates = grasp::graspCandidates(world, arm, target, {}, &reports);
+      reachable = !candidates.empty();
+      known[{arm, target}] = std::move(candidates);
       if (!reachable) {
         // How many of the object's grasps failed for each reason, most frequent first.
         std::map<std::string, int> counts;
@@ -149,6 +152,7 @@ void checkTargetsReachable(collision::CollisionWorld& world) {
                                      ": targets: " + object.id +
                                      " is unreachable: no arm has a reachable grasp (" + why + ")");
   }
+  return known;
 }
 
 }  // namespace duet::cli

@@ -7,6 +7,7 @@
 
 #include "duet/collision/collision_world.hpp"
 #include "duet/execution/timed_plan.hpp"
+#include "duet/planning/planning_world.hpp"
 #include "duet/robot/robot_model.hpp"
 #include "duet/task/plan.hpp"
 
@@ -42,8 +43,9 @@ void writeOutputs(const PlanReport& report, const robot::RobotModel* robot,
 /// Exit code for a plan; prints the reason of a failure on stderr.
 int finish(const task::Plan& plan);
 
-/// Bad input (exit 2) when no arm has a reachable grasp of some target.
-void checkTargetsReachable(collision::CollisionWorld& world);
+/// Bad input (exit 2) when no arm has a reachable grasp of some target. Returns the candidates
+/// it computed (default GraspSettings), for the planner to reuse.
+planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world);
 
 /// Writes `text` to `path` ("-" = stdout); duet::Error if it cannot.
 void writeText(const std::string& path, const std::string& text);

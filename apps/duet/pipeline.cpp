@@ -30,7 +30,7 @@ std::unique_ptr<GeometricRun> loadGeometric(scene::Scene scene) {
   run->robot = io::loadRobot(robotReference(run->scene));
   io::checkSceneGeometry(run->scene, run->robot);
   run->world = std::make_unique<collision::CollisionWorld>(run->robot, run->scene);
-  checkTargetsReachable(*run->world);
+  run->known_grasps = checkTargetsReachable(*run->world);
   return run;
 }
 
@@ -44,7 +44,7 @@ void planGeometric(GeometricRun& run, const PipelineOptions& options) {
   planner_settings.kind = planning::parsePlannerKind(options.planner);
   planner_settings.seed = options.seed.value_or(run.scene.seed);
   if (run.robot.roadmap_size > 0) planner_settings.roadmap_size = run.robot.roadmap_size;
-  auto planner = planning::makeMotionPlanner(planner_settings, *run.world);
+  auto planner = planning::makeMotionPlanner(planner_settings, *run.world, run.known_grasps);
 
   task::TaskSettings settings;
   settings.optimal = options.optimal;

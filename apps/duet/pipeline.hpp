@@ -7,6 +7,7 @@
 
 #include "duet/collision/collision_world.hpp"
 #include "duet/execution/timed_plan.hpp"
+#include "duet/planning/planning_world.hpp"
 #include "duet/robot/robot_model.hpp"
 #include "duet/scene/scene.hpp"
 #include "duet/task/plan.hpp"
@@ -25,6 +26,7 @@ struct GeometricRun {
   scene::Scene scene;
   robot::RobotModel robot;
   std::unique_ptr<collision::CollisionWorld> world;
+  planning::KnownGrasps known_grasps;  ///< the targets' candidates, from the reachability check
   task::Plan plan;
   std::optional<execution::TimedPlan> timed;
   double wall_time_s = 0.0;

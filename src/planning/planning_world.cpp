@@ -8,8 +8,9 @@ namespace {
 /// PlanningWorld over a CollisionWorld and grasp::graspCandidates.
 class CollisionPlanningWorld final : public PlanningWorld {
  public:
-  CollisionPlanningWorld(collision::CollisionWorld& world, const grasp::GraspSettings& settings)
-      : world_(world), settings_(settings) {}
+  CollisionPlanningWorld(collision::CollisionWorld& world, const grasp::GraspSettings& settings,
+                         KnownGrasps known)
+      : world_(world), settings_(settings), known_(std::move(known)) {}
 
   int numObjects() const override { return static_cast<int>(world_.scene().objects.size()); }
   std::string objectName(ObjectId object) const override {
@@ -31,6 +32,8 @@ class CollisionPlanningWorld final : public PlanningWorld {
   JointVector home(ArmId arm) const override { return armModel(arm).home; }
   JointVector drop(ArmId arm) const override { return armModel(arm).drop; }
   std::vector<grasp::GraspCandidate> graspCandidates(ArmId arm, ObjectId object) override {
+    const auto it = known_.find({arm, object});  // read-only: safe from both arms' threads
+    if (it != known_.end()) return it->second;
     return grasp::graspCandidates(world_, arm, object, settings_);
   }
   collision::CheckResult checkState(ArmId arm, const JointVector& q,
@@ -67,18 +70,21 @@ class CollisionPlanningWorld final : public PlanningWorld {
   }
   collision::CollisionWorld& world_;
   grasp::GraspSettings settings_;
+  const KnownGrasps known_;
 };
 
 }  // namespace
 
 std::unique_ptr<PlanningWorld> makePlanningWorld(collision::CollisionWorld& world,
-                                                 const grasp::GraspSettings& grasp_settings) {
-  return std::make_unique<CollisionPlanningWorld>(world, grasp_settings);
+                                                 const grasp::GraspSettings& grasp_settings,
+                                                 KnownGrasps known) {
+  return std::make_unique<CollisionPlanningWorld>(world, grasp_settings, std::move(known));
 }
 
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
-                                                 collision::CollisionWorld& world) {
-  return makeMotionPlanner(settings, makePlanningWorld(world, settings.grasp));
+                                                 collision::CollisionWorld& world,
+                                                 KnownGrasps known) {
+  return makeMotionPlanner(settings, makePlanningWorld(world, settings.grasp, std::move(known)));
 }
 
 }  // namespace duet::planning

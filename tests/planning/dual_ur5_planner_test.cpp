@@ -264,6 +264,29 @@ TEST_P(DualUr5Planners, QueryAllEqualsSequentialQueries) {
   EXPECT_GT(seq_checks[1], 0u);
 }
 
+/// Grasp candidates handed in (KnownGrasps, as the CLI's reachability check computes them)
+/// give the same answers as computing them, with fewer checks.
+TEST_P(DualUr5Planners, KnownGraspsGiveTheSameAnswers) {
+  const scene::Scene scene = ringWithGap();
+  std::string fresh_text, known_text;
+  std::uint64_t fresh_checks = 0, known_checks = 0;
+  for (const bool use_known : {false, true}) {
+    collision::CollisionWorld world(dualUr5(), scene);
+    KnownGrasps known;
+    if (use_known)
+      for (ArmId arm = 0; arm < kNumArms; ++arm)
+        known[{arm, 0}] = grasp::graspCandidates(world, arm, 0, settingsFor(GetParam()).grasp);
+    const std::uint64_t c0 = world.collisionChecks();
+    auto planner = makeMotionPlanner(settingsFor(GetParam()), world, known);
+    std::string& text = use_known ? known_text : fresh_text;
+    for (ArmId arm = 0; arm < kNumArms; ++arm)
+      text += serialize(planner->query({arm, 0, ActionKind::Grasp, {}, {}}));
+    (use_known ? known_checks : fresh_checks) = world.collisionChecks() - c0;
+  }
+  EXPECT_EQ(known_text, fresh_text);
+  EXPECT_LT(known_checks, fresh_checks);
+}
+
 /// Every answer (both arms, every object, both kinds) on two scenes certifies free once its
 /// blocking set is gone.
 TEST_P(DualUr5Planners, EveryPathCertifiesFreeWithItsBlockingSetGone) {

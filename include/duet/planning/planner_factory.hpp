@@ -18,8 +18,10 @@ std::string toString(PlannerKind kind);
 /// grasp::graspCandidates(world, ..., settings.grasp). The first call in a process seeds OMPL's
 /// global RNG with settings.seed (it cannot be reseeded later; the rrtconnect planner does not
 /// depend on it: it samples with its own generator seeded from settings.seed and the query).
+/// `known`: candidates already computed with settings.grasp (see KnownGrasps).
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
-                                                 collision::CollisionWorld& world);
+                                                 collision::CollisionWorld& world,
+                                                 KnownGrasps known = {});
 
 /// The same over any PlanningWorld (owned by the planner), e.g. a test world.
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,

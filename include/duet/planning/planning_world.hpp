@@ -1,8 +1,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "duet/collision/collision_world.hpp"
@@ -62,8 +64,15 @@ class PlanningWorld {
   virtual bool concurrentArms() const { return false; }
 };
 
-/// Adapts `world` (and graspCandidates with `grasp_settings`); `world` must outlive the result.
+/// Grasp candidates already computed for (arm, object) with the planner's GraspSettings, e.g. by
+/// a reachability check before planning: the planning world serves them instead of computing
+/// them again (grasp::graspCandidates is deterministic, so the answers are the same).
+using KnownGrasps = std::map<std::pair<ArmId, ObjectId>, std::vector<grasp::GraspCandidate>>;
+
+/// Adapts `world` (and graspCandidates with `grasp_settings`, or `known` where it has them);
+/// `world` must outlive the result.
 std::unique_ptr<PlanningWorld> makePlanningWorld(collision::CollisionWorld& world,
-                                                 const grasp::GraspSettings& grasp_settings = {});
+                                                 const grasp::GraspSettings& grasp_settings = {},
+                                                 KnownGrasps known = {});
 
 }  // namespace duet::planning
