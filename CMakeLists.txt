@@ -23,15 +23,27 @@ duet_module(robot     DEPS duet_core)
 duet_module(scene     DEPS duet_core)
 duet_module(collision DEPS duet_robot duet_scene fcl)
 duet_module(grasp     DEPS duet_collision)
-duet_module(planning  DEPS duet_grasp duet_ompl Threads::Threads)
+duet_module(planning  DEPS duet_grasp Threads::Threads ${CMAKE_DL_LIBS})
 duet_module(task      DEPS duet_core)
 duet_module(execution DEPS duet_collision)
 duet_module(validate  DEPS duet_robot duet_scene fcl nlohmann_json::nlohmann_json)
 duet_module(io        DEPS duet_task duet_planning duet_execution duet_validate
                            yaml-cpp nlohmann_json::nlohmann_json duet_urdfdom)
 
+# The paper's RRT-Connect lives in a shared module that planning::makeMotionPlanner loads on
+# first use (dlopen), so that runs with the default planner never load OMPL (~8 ms a process).
+file(GLOB rrtconnect_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rrtconnect/*.cpp)
+add_library(duet_rrtconnect SHARED ${rrtconnect_sources})
+target_link_libraries(duet_rrtconnect PRIVATE duet_planning duet_ompl)
+target_compile_options(duet_rrtconnect PRIVATE ${DUET_WARNINGS})
+set_target_properties(duet_rrtconnect PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib EXPORT_NAME rrtconnect)
+target_compile_definitions(duet_planning PRIVATE
+  DUET_BUILD_LIB_DIR="${PROJECT_BINARY_DIR}/lib"
+  DUET_INSTALL_LIB_DIR="${CMAKE_INSTALL_FULL_LIBDIR}")
 add_library(duet INTERFACE)
 target_link_libraries(duet INTERFACE ${DUET_MODULES})
+add_dependencies(duet duet_rrtconnect)  # whatever links duet can plan with rrtconnect
 add_library(duet::duet ALIAS duet)
 
 add_subdirectory(apps/duet)

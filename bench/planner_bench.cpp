@@ -18,7 +18,6 @@
 #include "duet/io/scene_generator.hpp"
 #include "duet/planning/mcr_planner.hpp"
 #include "duet/planning/planner_factory.hpp"
-#include "duet/planning/rrtconnect_planner.hpp"
 
 namespace {
 
@@ -90,11 +89,7 @@ int main(int argc, char** argv) {
       // Per-scene preprocessing (mcr: roadmaps with labels, grasp candidates; rrtconnect: grasp
       // candidates), timed apart from the queries.
       const auto t0 = std::chrono::steady_clock::now();
-      for (ArmId arm = 0; arm < kNumArms; ++arm) {
-        if (auto* mcr = dynamic_cast<planning::McrPlanner*>(planner.get())) mcr->prepare(arm);
-        if (auto* rrt = dynamic_cast<planning::RrtConnectPlanner*>(planner.get()))
-          rrt->prepare(arm);
-      }
+      for (ArmId arm = 0; arm < kNumArms; ++arm) planner->prepare(arm);
       build_s[name].push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if (auto* mcr = dynamic_cast<planning::McrPlanner*>(planner.get()))

@@ -1,13 +1,13 @@
 #include "duet/planning/planner_factory.hpp"
 
-#include <mutex>
+#include <dlfcn.h>
 
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
+#include <cstdlib>
+#include <mutex>
+#include <vector>
 
 #include "duet/core/error.hpp"
 #include "duet/planning/mcr_planner.hpp"
-#include "duet/planning/rrtconnect_planner.hpp"
 
 namespace duet::planning {
 
@@ -21,13 +21,37 @@ std::string toString(PlannerKind kind) { return kind == PlannerKind::Mcr ? "mcr"
 
 namespace {
 
-/// OMPL's global RNG can be seeded only before the first RNG exists: once per process.
-void seedOmplOnce(std::uint64_t seed) {
+using MakeRrtConnect = MotionPlanner* (*)(const PlannerSettings&, PlanningWorld*);
+
+/// The rrtconnect module (libduet_rrtconnect.so, which links OMPL), loaded on first use: from
+/// $DUET_PLUGIN_DIR, the build tree, the install tree, or the loader's search path.
+MakeRrtConnect rrtConnectFactory() {
   static std::once_flag once;
-  std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // strict-mode failures are expected
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed == 0 ? 1 : seed));
+  static MakeRrtConnect factory = nullptr;
+  static std::string error;
+  std::call_once(once, [] {
+    const std::string name = "libduet_rrtconnect.so";
+    std::vector<std::string> candidates;
+    if (const char* dir = std::getenv("DUET_PLUGIN_DIR")) candidates.push_back(std::string(dir) + "/" + name);
+    candidates.push_back(std::string(DUET_BUILD_LIB_DIR) + "/" + name);
+    candidates.push_back(std::string(DUET_INSTALL_LIB_DIR) + "/" + name);
+    candidates.push_back(name);
+    std::string tried;
+    for (const auto& path : candidates) {
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);  // kept open for the process
+      if (!handle) {
+        tried += (tried.empty() ? "" : ", ") + path;
+        continue;
+      }
+      factory = reinterpret_cast<MakeRrtConnect>(dlsym(handle, "duet_make_rrtconnect"));
+      if (factory) return;
+      tried += (tried.empty() ? "" : ", ") + path + " (no duet_make_rrtconnect)";
+    }
+    error = "--planner rrtconnect: cannot load " + name + " (tried " + tried +
+            "; set DUET_PLUGIN_DIR to its directory)";
   });
+  DUET_THROW_UNLESS(factory, error);
+  return factory;
 }
 
 }  // namespace
@@ -39,9 +63,8 @@ std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings
                     "planner settings: resolution and roadmap_resolution must be positive");
   DUET_THROW_UNLESS(settings.k_neighbors > 0 && settings.roadmap_size >= 0,
                     "planner settings: k_neighbors must be positive, roadmap_size non-negative");
-  seedOmplOnce(settings.seed);
   if (settings.kind == PlannerKind::RrtConnect)
-    return std::make_unique<RrtConnectPlanner>(settings, std::move(world));
+    return std::unique_ptr<MotionPlanner>(rrtConnectFactory()(settings, world.release()));
   return std::make_unique<McrPlanner>(settings, std::move(world));
 }
 

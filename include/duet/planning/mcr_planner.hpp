@@ -52,7 +52,7 @@ class McrPlanner final : public MotionPlanner {
 
   /// Per-scene preprocessing of `arm` now (otherwise queries do it as they need it): builds
   /// the roadmap, computes every object's grasp candidates and the drop -> home path.
-  void prepare(ArmId arm);
+  void prepare(ArmId arm) override;
   RoadmapStats roadmapStats(ArmId arm) const;
 
  private:

@@ -60,6 +60,9 @@ class MotionPlanner {
     for (const auto& q : queries) out.push_back(query(q));
     return out;
   }
+  /// Per-scene preprocessing for `arm` now rather than in the first queries (benchmarks time
+  /// it apart); the answers are the same either way. Default: nothing to do.
+  virtual void prepare(ArmId /*arm*/) {}
   /// Number of removable objects and their names (for graphs and messages).
   virtual int numObjects() const = 0;
   virtual std::string objectName(ObjectId object) const = 0;

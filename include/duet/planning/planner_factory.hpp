@@ -15,9 +15,12 @@ PlannerKind parsePlannerKind(const std::string& name);
 std::string toString(PlannerKind kind);
 
 /// The geometric planner `settings.kind` over `world` (which must outlive it), with grasps from
-/// grasp::graspCandidates(world, ..., settings.grasp). The first call in a process seeds OMPL's
-/// global RNG with settings.seed (it cannot be reseeded later; the rrtconnect planner does not
-/// depend on it: it samples with its own generator seeded from settings.seed and the query).
+/// grasp::graspCandidates(world, ..., settings.grasp). rrtconnect lives in the shared module
+/// libduet_rrtconnect.so (it alone links OMPL), loaded on first use from $DUET_PLUGIN_DIR, the
+/// build tree or the install tree (@throws duet::Error naming the places tried). The first
+/// rrtconnect planner of a process seeds OMPL's global RNG with settings.seed (it cannot be
+/// reseeded later; the planner does not depend on it: it samples with its own generator seeded
+/// from settings.seed and the query).
 /// `known`: candidates already computed with settings.grasp (see KnownGrasps).
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
                                                  collision::CollisionWorld& world,

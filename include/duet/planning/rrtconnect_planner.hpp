@@ -34,7 +34,7 @@ class RrtConnectPlanner final : public MotionPlanner {
 
   /// Per-scene preprocessing of `arm` now (otherwise queries do it as they need it): every
   /// object's grasp candidates.
-  void prepare(ArmId arm);
+  void prepare(ArmId arm) override;
 
  private:
   struct Impl;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <tuple>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <random>
 
@@ -18,12 +19,23 @@
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
-#include "action_tools.hpp"
+#include "../planning/action_tools.hpp"
 #include "duet/core/error.hpp"
 
 namespace duet::planning {
 namespace {
+
+/// OMPL's global RNG can be seeded only before the first RNG exists: once per process.
+void seedOmplOnce(std::uint64_t seed) {
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // strict-mode failures are expected
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed == 0 ? 1 : seed));
+  });
+}
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -248,10 +260,11 @@ struct RrtConnectPlanner::Impl {
 };
 
 RrtConnectPlanner::RrtConnectPlanner(const PlannerSettings& settings, PlanningWorld& world)
-    : impl_(std::make_unique<Impl>(settings, world)) {}
+    : impl_((seedOmplOnce(settings.seed), std::make_unique<Impl>(settings, world))) {}
 RrtConnectPlanner::RrtConnectPlanner(const PlannerSettings& settings,
                                      std::unique_ptr<PlanningWorld> world)
-    : owned_(std::move(world)), impl_(std::make_unique<Impl>(settings, *owned_)) {}
+    : owned_(std::move(world)),
+      impl_((seedOmplOnce(settings.seed), std::make_unique<Impl>(settings, *owned_))) {}
 RrtConnectPlanner::~RrtConnectPlanner() = default;
 int RrtConnectPlanner::numObjects() const { return impl_->world.numObjects(); }
 std::string RrtConnectPlanner::objectName(ObjectId object) const {
@@ -394,3 +407,11 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
 }
 
 }  // namespace duet::planning
+
+/// The module's entry point (planning::makeMotionPlanner loads it with dlopen, so that only
+/// runs using rrtconnect load OMPL): a planner owning `world`.
+extern "C" duet::planning::MotionPlanner* duet_make_rrtconnect(
+    const duet::planning::PlannerSettings& settings, duet::planning::PlanningWorld* world) {
+  return new duet::planning::RrtConnectPlanner(
+      settings, std::unique_ptr<duet::planning::PlanningWorld>(world));
+}
