@@ -238,8 +238,6 @@ struct CollisionWorld::Impl {
   std::vector<Body> removable;  // the scene's removable objects
   fcl::CollisionRequestd request;
   fcl::DistanceRequestd distance_request;
-  /// FCL's GJK distance is trusted to this much (m): certifyMotion subtracts it.
-  static constexpr double kDistanceSlack = 1e-5;
 
   bool collide(const Body& x, const Body& y) {
     if (settings.broad_phase) {
@@ -413,8 +411,14 @@ struct CollisionWorld::Impl {
     thread_local fcl::DistanceResultd dist;
     dist.clear();
     fcl::distance(x.geometry.get(), x.world(), y.geometry.get(), y.world(), distance_request, dist);
-    const double d = dist.min_distance - kDistanceSlack;
-    return d > margin ? std::max(lb, d) : -1.0;
+    // GJK's distance can overestimate (FCL issue #508): keep only what the separating axis
+    // through its nearest points proves.
+    Eigen::Vector3d n = dist.nearest_points[1] - dist.nearest_points[0];
+    const double len = n.norm();
+    if (!(len > 1e-12)) return -1.0;
+    n /= len;
+    const double sep = -detail::support(y.shape, y.world(), -n) - detail::support(x.shape, x.world(), n);
+    return sep > margin ? std::max(lb, sep) : -1.0;
   }
 
   /// At the posed configuration of a motion with the sweeps in `d`: adds the removable objects
@@ -428,6 +432,7 @@ struct CollisionWorld::Impl {
     for (double w : d.sweep) d_max = std::max(d_max, w);
     // One pair: contact, or a step bound from its clearance (sweep: the pair's relative one).
     const auto pair = [&](const Body& x, const Body& y, double sweep) {
+      if (sweep <= 0.0) return collide(x, y);  // they keep their distance: decide as checkState
       const double c = clearance(x, y, step * sweep);
       if (c < 0.0) return true;
       if (sweep > 0.0) step = std::min(step, c / sweep);
@@ -520,9 +525,13 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
   m.request.enable_contact = false;
   m.request.gjk_solver_type = fcl::GST_LIBCCD;
   m.distance_request.gjk_solver_type = fcl::GST_LIBCCD;
+  m.distance_request.enable_nearest_points = true;
 
   DUET_THROW_UNLESS(settings.padding >= 0.0 && settings.certify_margin > 0.0,
                     "collision world: padding must be non-negative, certify_margin positive");
+  DUET_THROW_UNLESS(settings.certify_margin < settings.attached_tolerance,
+                    "collision world: certify_margin must be below attached_tolerance (a carried "
+                    "object starts that far from the table)");
   const double pad = -settings.padding;  // makeBody shrinks; a negative shrink inflates
   for (const auto& c : robot.cell_bodies) {
     if (m.table < 0 && containsTable(c.name)) {

@@ -168,4 +168,24 @@ inline double faceSeparation(const Shape& shape, const Pose& pose, const Eigen::
   return best;
 }
 
+/// Support function: the largest n . p over the points p of `shape` placed at `pose` (n a unit
+/// vector). min over Y of n . y minus max over X of n . x bounds the distance of X and Y from
+/// below for every unit n (a separating axis).
+inline double support(const Shape& shape, const Pose& pose, const Eigen::Vector3d& n) noexcept {
+  const double c = n.dot(pose.translation());
+  const Eigen::Vector3d l = pose.linear().transpose() * n;
+  const Eigen::Vector3d& d = shape.dims;
+  switch (shape.type) {
+    case ShapeType::Box:
+      return c + 0.5 * (std::abs(l.x()) * d.x() + std::abs(l.y()) * d.y() + std::abs(l.z()) * d.z());
+    case ShapeType::Cylinder:
+      return c + 0.5 * d.y() * std::abs(l.z()) + d.x() * std::sqrt(std::max(0.0, 1.0 - l.z() * l.z()));
+    case ShapeType::Capsule:
+      return c + 0.5 * d.y() * std::abs(l.z()) + d.x();
+    case ShapeType::Sphere:
+    default:
+      return c + d.x();
+  }
+}
+
 }  // namespace duet::collision::detail

@@ -159,8 +159,8 @@ TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
         // Both timings lie on the same grid (t = i * sample_period), so every diagram move
         // runs each moving arm on its own profile; waits only at rest samples (waypoints).
         const std::vector<bool> rest1 = A.timing.restSamples(), rest2 = B.timing.restSamples();
-        CellCollision search_cells = collides;
         std::vector<const collision::Attachment*> held1(n1), held2(n2);  // outlive search_cells
+        CellCollision search_cells = collides;
         if (step_cells) {
           for (std::size_t i = 0; i < n1; ++i) held1[i] = A.attachedAt(i);
           for (std::size_t j = 0; j < n2; ++j) held2[j] = B.attachedAt(j);

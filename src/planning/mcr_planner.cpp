@@ -612,7 +612,7 @@ struct SegRef {
 
 /// Certification rounds of one query: a fixed collision or a larger cover found by
 /// certification re-runs the search with the corrected labels.
-constexpr int kCertifyRounds = 8;
+constexpr int kCertifyRounds = 16;
 
 }  // namespace
 

@@ -31,7 +31,7 @@ struct RoadmapStats {
 /// grasps, ties broken by joint-space path length. Every edge of the path found is then
 /// certified (PlanningWorld::certifyMotion; result cached in the edge's label): an edge with a
 /// fixed collision is marked invalid and the search re-run, as it is when certification adds
-/// objects to the cover (up to 8 rounds; "no certified path" otherwise). Shortcuts are
+/// objects to the cover (up to 16 rounds; "no certified path" otherwise). Shortcuts are
 /// certified too, so the blocking set is exactly what the returned path hits.
 /// Deterministic for a seed and a sequence of queries (a failed query densifies the roadmap).
 class McrPlanner final : public MotionPlanner {
