@@ -369,9 +369,12 @@ struct McrPlanner::Impl {
             const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
             if (ed.state == kInvalid) continue;
             const int other = ed.u == v ? ed.v : ed.u;
-            const auto& carry = oc->carry[static_cast<std::size_t>(cc.carry_class)];
+            auto& carry = oc->carry[static_cast<std::size_t>(cc.carry_class)];
             const auto it = carry.find(e);
             if (it != carry.end() && it->second.state == kInvalid) continue;
+            // Carrying hits what the arm hits: keep up with the edge's label, which
+            // certification may have grown since this slot was evaluated.
+            if (it != carry.end() && it->second.state == kValid) it->second.label |= ed.label;
             f(pack(kB, uc, static_cast<std::uint64_t>(other)), ed.len,
               pack(kCarry, uc, static_cast<std::uint64_t>(e)),
               it != carry.end() && it->second.state == kValid ? &it->second.label : nullptr,
