@@ -40,7 +40,8 @@ set_target_properties(duet_rrtconnect PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib EXPORT_NAME rrtconnect)
 target_compile_definitions(duet_planning PRIVATE
   DUET_BUILD_LIB_DIR="${PROJECT_BINARY_DIR}/lib"
-  DUET_INSTALL_LIB_DIR="${CMAKE_INSTALL_FULL_LIBDIR}")
+  DUET_INSTALL_LIB_DIR="${CMAKE_INSTALL_FULL_LIBDIR}"
+  DUET_LIB_DIR_NAME="${CMAKE_INSTALL_LIBDIR}")
 add_library(duet INTERFACE)
 target_link_libraries(duet INTERFACE ${DUET_MODULES})
 add_dependencies(duet duet_rrtconnect)  # whatever links duet can plan with rrtconnect

@@ -2,7 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
 #include <vector>
 
@@ -24,7 +26,8 @@ namespace {
 using MakeRrtConnect = MotionPlanner* (*)(const PlannerSettings&, PlanningWorld*);
 
 /// The rrtconnect module (libduet_rrtconnect.so, which links OMPL), loaded on first use: from
-/// $DUET_PLUGIN_DIR, the build tree, the install tree, or the loader's search path.
+/// $DUET_PLUGIN_DIR, beside the running binary's prefix, the build tree, the configured install
+/// tree, or the loader's search path.
 MakeRrtConnect rrtConnectFactory() {
   static std::once_flag once;
   static MakeRrtConnect factory = nullptr;
@@ -32,10 +35,18 @@ MakeRrtConnect rrtConnectFactory() {
   std::call_once(once, [] {
     const std::string name = "libduet_rrtconnect.so";
     std::vector<std::string> candidates;
-    if (const char* dir = std::getenv("DUET_PLUGIN_DIR")) candidates.push_back(std::string(dir) + "/" + name);
-    candidates.push_back(std::string(DUET_BUILD_LIB_DIR) + "/" + name);
-    candidates.push_back(std::string(DUET_INSTALL_LIB_DIR) + "/" + name);
-    candidates.push_back(name);
+    const auto add = [&](const std::string& path) {
+      if (std::find(candidates.begin(), candidates.end(), path) == candidates.end())
+        candidates.push_back(path);
+    };
+    if (const char* dir = std::getenv("DUET_PLUGIN_DIR")) add(std::string(dir) + "/" + name);
+    // Beside an installed binary (any prefix): <prefix>/bin/duet -> <prefix>/<libdir>/.
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) add((exe.parent_path().parent_path() / DUET_LIB_DIR_NAME / name).lexically_normal());
+    add(std::filesystem::path(std::string(DUET_BUILD_LIB_DIR) + "/" + name).lexically_normal());
+    add(std::string(DUET_INSTALL_LIB_DIR) + "/" + name);
+    add(name);
     std::string tried;
     for (const auto& path : candidates) {
       void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);  // kept open for the process
