@@ -202,11 +202,6 @@ struct ArmData {
   Aabb parked_box;
   std::vector<std::vector<double>> lever;  // per body, per joint (bodyLever)
   std::vector<double> tcp_lever;              // per joint (tcpLever)
-  // What armsCollide last posed (poseForArms); any other pose invalidates it.
-  bool arms_pose_valid = false;
-  JointVector arms_q;
-  ObjectId arms_object = -1;
-  Pose arms_tcp_T_object = Pose::Identity();
   std::vector<int> body_joint;                // per body: the last joint moving it (-1: none)
   /// Bodies moved by the same joints (rigid together, e.g. the hand), with their joint box:
   /// one box test rejects the whole group.
@@ -223,6 +218,7 @@ struct ArmData {
   std::vector<SelfGroup> self_groups;  // self_pairs grouped by (i, group of j)
   std::vector<double> sweep;                  // per body: displacement bound of the motion
   std::vector<double> group_sweep;            // per group: the largest of its bodies' sweeps
+  double max_sweep = 0.0;                     // the largest sweep, the carried object's included
   double carried_sweep = 0.0;
   std::vector<double> self_sweep;     // per self pair: bound on the bodies' relative displacement
   std::vector<double> carried_rel;    // per body: the carried object's, relative to the body
@@ -251,27 +247,9 @@ struct CollisionWorld::Impl {
     return fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, result) > 0;
   }
 
-  /// pose, skipped when the arm is still posed as the previous armsCollide left it (a
-  /// coordination diagram tests one sample of an arm against many of the other in a row).
-  void poseForArms(const robot::ArmModel& model, ArmId arm, const JointVector& q,
-                   const Attachment* attached) {
-    ArmData& d = arms[arm];
-    const ObjectId object = attached ? attached->object : -1;
-    if (d.arms_pose_valid && d.arms_q.size() == q.size() && d.arms_q == q &&
-        d.arms_object == object &&
-        (!attached || d.arms_tcp_T_object.matrix() == attached->tcp_T_object.matrix()))
-      return;
-    pose(model, arm, q, attached);
-    d.arms_pose_valid = true;
-    d.arms_q = q;
-    d.arms_object = object;
-    if (attached) d.arms_tcp_T_object = attached->tcp_T_object;
-  }
-
   void pose(const robot::ArmModel& model, ArmId arm, const JointVector& q,
             const Attachment* attached) {
     ArmData& d = arms[arm];
-    d.arms_pose_valid = false;
     DUET_THROW_UNLESS(q.size() == model.dof(), "collision world: arm " + model.name +
                                                    ": expected " + std::to_string(model.dof()) +
                                                    " joint values, got " +
@@ -428,8 +406,7 @@ struct CollisionWorld::Impl {
   double advance(ArmId arm, CheckResult& out, double limit) {
     ArmData& d = arms[arm];
     double step = limit;
-    double d_max = d.carried ? d.carried_sweep : 0.0;
-    for (double w : d.sweep) d_max = std::max(d_max, w);
+    const double d_max = d.max_sweep;
     // One pair: contact, or a step bound from its clearance (sweep: the pair's relative one).
     const auto pair = [&](const Body& x, const Body& y, double sweep) {
       if (sweep <= 0.0) return collide(x, y);  // they keep their distance: decide as checkState
@@ -709,6 +686,8 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
     double& gs = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
     gs = std::max(gs, d.sweep[i]);
   }
+  d.max_sweep = attached ? d.carried_sweep : 0.0;
+  for (double w : d.group_sweep) d.max_sweep = std::max(d.max_sweep, w);
   CheckResult out;
   JointVector& s = d.sample;
   for (double t = 0.0;;) {
@@ -795,7 +774,6 @@ bool CollisionWorld::armsCollide(const ArmSnapshot& first, const ArmSnapshot& se
   for (int a = 0; a < kNumArms; ++a) {
     const ArmSnapshot::Data& s = *snaps[a]->data_;
     ArmData& d = impl_->arms[a];
-    d.arms_pose_valid = false;
     for (std::size_t i = 0; i < d.bodies.size(); ++i) d.bodies[i].restore(s.bodies[i]);
     for (std::size_t g = 0; g < d.groups.size(); ++g) d.groups[g].box = s.groups[g];
     d.box = s.box;
@@ -809,8 +787,8 @@ bool CollisionWorld::armsCollide(const ArmSnapshot& first, const ArmSnapshot& se
 bool CollisionWorld::armsCollide(const JointVector& q1, const Attachment* attached1,
                                  const JointVector& q2, const Attachment* attached2) {
   count(kNumArms);
-  impl_->poseForArms(robot_.arms[0], 0, q1, attached1);
-  impl_->poseForArms(robot_.arms[1], 1, q2, attached2);
+  impl_->pose(robot_.arms[0], 0, q1, attached1);
+  impl_->pose(robot_.arms[1], 1, q2, attached2);
   return impl_->armsTouch();
 }
 
