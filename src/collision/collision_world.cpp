@@ -222,6 +222,13 @@ struct ArmData {
   double carried_sweep = 0.0;
   std::vector<double> self_sweep;     // per self pair: bound on the bodies' relative displacement
   std::vector<double> carried_rel;    // per body: the carried object's, relative to the body
+  // certifyMotion's lever state (startSweeps, stepSweeps)
+  std::vector<double> travel;                     // per joint: |b - a|
+  bool carrying = false;
+  std::vector<double> carried_lever, carried_growth;  // per joint
+  std::vector<std::vector<double>> growth;            // per body, per joint
+  std::vector<double> suffix;          // per body, per joint + 1 (stepSweeps)
+  std::vector<double> carried_suffix;  // per joint + 1
 };
 
 struct CollisionWorld::Impl {
@@ -461,6 +468,95 @@ struct CollisionWorld::Impl {
     return step;
   }
 
+  /// Per motion a -> b: the joints' travel and, per body and joint, how fast the body's
+  /// distance from that joint's axis can change (the levers of the joints after it).
+  void startSweeps(ArmId arm, const JointVector& a,
+                   const JointVector& b, bool carrying, double carried_extra) {
+    ArmData& d = arms[arm];
+    const auto dof = static_cast<std::size_t>(a.size());
+    d.travel.resize(dof);
+    for (std::size_t j = 0; j < dof; ++j)
+      d.travel[j] = std::abs(b[static_cast<Eigen::Index>(j)] - a[static_cast<Eigen::Index>(j)]);
+    d.carrying = carrying;
+    d.carried_lever.resize(dof);
+    for (std::size_t j = 0; j < dof; ++j)
+      d.carried_lever[j] = carrying ? d.tcp_lever[j] + carried_extra : 0.0;
+    const auto growth = [&](const std::vector<double>& lever, std::vector<double>& g) {
+      g.assign(dof, 0.0);
+      double acc = 0.0;
+      for (std::size_t j = dof; j-- > 0;) {
+        g[j] = acc;
+        acc += lever[j] * d.travel[j];
+      }
+    };
+    d.growth.resize(d.bodies.size());
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) growth(d.lever[i], d.growth[i]);
+    growth(d.carried_lever, d.carried_growth);
+  }
+
+  /// The sweeps (ArmData::sweep and the rest) of a step of at most `span` from the posed
+  /// configuration. A body point at distance r from joint j's axis moves r |dq_j| per unit of
+  /// the motion through that joint, and r grows at most by the later joints' levers: over the
+  /// step each joint's lever is min(static lever, r + growth * span / 2), r bounded by the
+  /// body's capsule (distance from a line is convex along its segment).
+  void stepSweeps(const robot::ArmModel& model, ArmId arm, double span) {
+    ArmData& d = arms[arm];
+    const std::size_t dof = d.travel.size(), stride = dof + 1;
+    std::array<Eigen::Vector3d, robot::kMaxArmDof> org, dir;
+    for (std::size_t j = 0; j < dof; ++j) {
+      org[j] = d.joint_frames[j].translation();
+      dir[j] = d.joint_frames[j].linear() * model.joints[j].axis;
+    }
+    // suffix[j]: displacement bound through joints j.. (0 past the body's last joint).
+    const auto levers = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, double radius,
+                            int last, const std::vector<double>& lever,
+                            const std::vector<double>& growth, double* suffix) {
+      double acc = 0.0;
+      const auto top = static_cast<std::size_t>(std::min<int>(last + 1, static_cast<int>(dof)));
+      std::fill(suffix + top, suffix + stride, 0.0);
+      for (std::size_t j = top; j-- > 0;) {
+        if (d.travel[j] != 0.0) {
+          const double r = std::sqrt(std::max((pa - org[j]).cross(dir[j]).squaredNorm(),
+                                              (pb - org[j]).cross(dir[j]).squaredNorm())) +
+                           radius;
+          acc += std::min(lever[j], r + 0.5 * span * growth[j]) * d.travel[j];
+        }
+        suffix[j] = acc;
+      }
+      return acc;
+    };
+    d.suffix.resize(d.bodies.size() * stride);
+    d.carried_suffix.resize(stride);
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+      const Body& body = d.bodies[i];
+      d.sweep[i] = levers(body.a, body.b, body.bound.radius, d.body_joint[i], d.lever[i],
+                          d.growth[i], d.suffix.data() + i * stride);
+    }
+    d.carried_sweep = d.carrying && d.carried
+                          ? levers(d.carried->a, d.carried->b, d.carried->bound.radius,
+                                   d.tip_joint, d.carried_lever, d.carried_growth,
+                                   d.carried_suffix.data())
+                          : 0.0;
+    if (!(d.carrying && d.carried)) std::fill(d.carried_suffix.begin(), d.carried_suffix.end(), 0.0);
+    // Two bodies of the arm move relative to each other only through the joints after the
+    // last joint they share, so their relative displacement sums only those joints' levers.
+    for (std::size_t k = 0; k < d.self_pairs.size(); ++k) {
+      const auto [p, q] = d.self_pairs[k];
+      const auto after = static_cast<std::size_t>(std::min(d.body_joint[p], d.body_joint[q]) + 1);
+      d.self_sweep[k] = d.suffix[static_cast<std::size_t>(p) * stride + after] +
+                        d.suffix[static_cast<std::size_t>(q) * stride + after];
+    }
+    for (std::size_t i = 0; i < d.bodies.size(); ++i)
+      d.carried_rel[i] = d.carried_suffix[static_cast<std::size_t>(d.body_joint[i] + 1)];
+    d.group_sweep.assign(d.groups.size(), 0.0);
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+      double& gs = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
+      gs = std::max(gs, d.sweep[i]);
+    }
+    d.max_sweep = d.carrying ? d.carried_sweep : 0.0;
+    for (double w : d.group_sweep) d.max_sweep = std::max(d.max_sweep, w);
+  }
+
   bool armsTouch() {
     ArmData& p = arms[0];
     ArmData& r = arms[1];
@@ -644,7 +740,8 @@ CheckResult CollisionWorld::checkMotion(ArmId arm, const JointVector& a, const J
 }
 
 CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                          const Attachment* attached, bool stop_on_fixed) {
+                                          const Attachment* attached, bool stop_on_fixed,
+                                          const ObjectSet& ignore) {
   DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
   DUET_THROW_UNLESS(a.size() == b.size(), "collision world: motion ends differ in size");
   const robot::ArmModel& model = robot_.arms[arm];
@@ -652,53 +749,31 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
                                                  std::to_string(model.dof()) +
                                                  " joint values, got " + std::to_string(a.size()));
   ArmData& d = impl_->arms[arm];
-  // Displacement bounds of the whole motion (t from 0 to 1), per body and for the carried
-  // object (its lever: the TCP's plus its offset from the TCP and its extent).
   double carried_extra = 0.0;
   if (attached && attached->object >= 0 &&
       attached->object < static_cast<int>(impl_->removable.size()))
     carried_extra = attached->tcp_T_object.translation().norm() +
                     detail::shapeExtent(d.carried_bodies[attached->object].shape);
-  // Two bodies of the arm move relative to each other only through the joints after the last
-  // joint they share, so their relative displacement sums only those joints' levers.
-  std::fill(d.sweep.begin(), d.sweep.end(), 0.0);
-  std::fill(d.carried_rel.begin(), d.carried_rel.end(), 0.0);
-  std::fill(d.self_sweep.begin(), d.self_sweep.end(), 0.0);
-  d.carried_sweep = 0.0;
-  for (Eigen::Index j = 0; j < a.size(); ++j) {
-    const double dq = std::abs(b[j] - a[j]);
-    if (dq == 0.0) continue;
-    const auto jj = static_cast<std::size_t>(j);
-    const double carried = (d.tcp_lever[jj] + carried_extra) * dq;
-    d.carried_sweep += carried;
-    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
-      d.sweep[i] += d.lever[i][jj] * dq;
-      if (d.body_joint[i] < j) d.carried_rel[i] += carried + d.lever[i][jj] * dq;
-    }
-    for (std::size_t k = 0; k < d.self_pairs.size(); ++k) {
-      const auto [p, q] = d.self_pairs[k];
-      if (std::min(d.body_joint[p], d.body_joint[q]) < j)
-        d.self_sweep[k] += (d.lever[p][jj] + d.lever[q][jj]) * dq;
-    }
-  }
-  d.group_sweep.assign(d.groups.size(), 0.0);
-  for (std::size_t i = 0; i < d.bodies.size(); ++i) {
-    double& gs = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
-    gs = std::max(gs, d.sweep[i]);
-  }
-  d.max_sweep = attached ? d.carried_sweep : 0.0;
-  for (double w : d.group_sweep) d.max_sweep = std::max(d.max_sweep, w);
+  impl_->startSweeps(arm, a, b, attached != nullptr, carried_extra);
   CheckResult out;
+  out.hits = ignore;  // reported objects are not looked at again
   JointVector& s = d.sample;
+  // Each step is bounded by the levers of its own start configuration, valid for `horizon`
+  // of the motion parameter; the horizon doubles while steps reach it.
+  double horizon = 1.0;
   for (double t = 0.0;;) {
     s.noalias() = a + t * (b - a);
     if (t >= 1.0) s = b;  // exact end
     count(arm);
     impl_->pose(model, arm, s, attached);
-    const double step = impl_->advance(arm, out, 1.0 - t);
+    const double span = std::min(horizon, 1.0 - t);
+    impl_->stepSweeps(model, arm, span);
+    const double step = impl_->advance(arm, out, span);
     if ((out.fixed_collision && stop_on_fixed) || t >= 1.0) break;
     t = std::min(1.0, t + step);
+    horizon = 2.0 * step;
   }
+  out.hits &= ~ignore;
   return out;
 }
 

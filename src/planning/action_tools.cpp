@@ -62,7 +62,7 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
       ObjectSet hits = r.hits & keep;
       if (!isSubset(hits, allowed)) continue;
       if (certify_checks) {
-        const auto c = certify(world, arm, points[i], points[j], attached, *certify_checks);
+        const auto c = certify(world, arm, points[i], points[j], attached, *certify_checks, ~keep);
         if (c.fixed_collision || !isSubset(c.hits & keep, allowed)) continue;
         hits = c.hits & keep;
       }
@@ -78,9 +78,9 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
 
 collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
                                const JointVector& b, const collision::Attachment* attached,
-                               std::uint64_t& checks) {
+                               std::uint64_t& checks, const ObjectSet& ignore) {
   const std::uint64_t c0 = world.collisionChecks(arm);
-  auto r = world.certifyMotion(arm, a, b, attached, true);
+  auto r = world.certifyMotion(arm, a, b, attached, true, ignore);
   checks += world.collisionChecks(arm) - c0;
   return r;
 }

@@ -39,11 +39,11 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
               const ObjectSet& allowed, const ObjectSet& keep, double resolution,
               std::uint64_t* certify_checks = nullptr);
 
-/// Certifies one segment (PlanningWorld::certifyMotion, stopping at a fixed collision) and adds
-/// the checks it costs to `checks`.
+/// Certifies one segment (PlanningWorld::certifyMotion, stopping at a fixed collision, objects
+/// in `ignore` not reported) and adds the checks it costs to `checks`.
 collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
                                const JointVector& b, const collision::Attachment* attached,
-                               std::uint64_t& checks);
+                               std::uint64_t& checks, const ObjectSet& ignore = {});
 
 /// Started with a query: finishing a result fills its time and collision-check statistics.
 class QueryMeter {

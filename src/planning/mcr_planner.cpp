@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <random>
 #include <thread>
 #include <unordered_map>
@@ -94,9 +95,12 @@ struct CandCache {
   std::uint8_t approach_state = kUnknown, lift_state = kUnknown;
   bool approach_certified = false, lift_certified = false;
   ObjectSet approach_label, lift_label;
+  /// What the pre-grasp and the lift configuration (carrying) hit: subsets of the labels of
+  /// every edge leaving them.
+  ObjectSet pregrasp_hits, lift_hits;
   std::vector<Conn> pre_conns, lift_conns;
   int carry_class = 0;  // index into ObjectCache::carry (candidates that collide alike share it)
-  double approach_len = 0.0, lift_len = 0.0, lift_drop = 0.0, lift_home = 0.0;
+  double approach_len = 0.0, lift_len = 0.0;
 };
 
 struct ObjectCache {
@@ -106,6 +110,15 @@ struct ObjectCache {
   std::vector<std::vector<std::pair<int, int>>> pre_at_vertex;  // vertex -> (cand, conn)
   /// Carry labels per attachment class: roadmap edge -> (state, label).
   std::vector<std::unordered_map<int, CarrySlot>> carry;
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Heuristic of one query's layered graph: per roadmap vertex for layers A (to the grasp),
+/// B (carrying) and C (returning), per candidate for its pre-grasp, grasp and lift nodes.
+struct LayerCosts {
+  std::vector<double> a, b, c;
+  std::vector<double> pre, gr, lift;
 };
 
 /// Attachments collide alike when the object's frame sits at the same place in the TCP frame
@@ -124,6 +137,7 @@ struct McrPlanner::Impl {
   std::array<Roadmap, kNumArms> roadmaps;
   std::array<std::vector<ObjectCache>, kNumArms> objects;
   std::array<McrSearcher, kNumArms> searchers;  // per arm: arms may be queried concurrently
+  std::array<LayerCosts, kNumArms> layer_costs;  // per arm: the current query's heuristic
 
   Impl(const PlannerSettings& s, PlanningWorld& w) : settings(s), world(w) {
     for (auto& o : objects) o.resize(static_cast<std::size_t>(w.numObjects()));
@@ -254,7 +268,6 @@ struct McrPlanner::Impl {
     DUET_THROW_UNLESS(object >= 0 && object < static_cast<int>(list.size()),
                       "mcr: object index " + std::to_string(object) + " out of range");
     ObjectCache& oc = list[static_cast<std::size_t>(object)];
-    const JointVector drop = rm.q[1], home = rm.q[0];
     if (!oc.loaded) {
       const bool symmetric = world.symmetricAboutZ(object);
       std::vector<Pose> classes;
@@ -267,10 +280,10 @@ struct McrPlanner::Impl {
         if (k == classes.size()) classes.push_back(t);
         cc.carry_class = static_cast<int>(k);
         const auto& g = cc.cand.grasp;
+        cc.pregrasp_hits = world.checkState(arm, g.pregrasp, nullptr).hits;
+        cc.lift_hits = world.checkState(arm, g.lift, &cc.cand.attachment).hits;
         cc.approach_len = detail::distance(g.pregrasp, g.grasp);
         cc.lift_len = detail::distance(g.grasp, g.lift);
-        cc.lift_drop = detail::distance(g.lift, drop);
-        cc.lift_home = detail::distance(g.lift, home);
         oc.cands.push_back(std::move(cc));
       }
       oc.carry.resize(classes.size());
@@ -317,9 +330,8 @@ struct McrPlanner::Impl {
     ObjectCache* oc;  // null: plain roadmap search (drop -> home)
     ActionKind kind;
     int plain_goal = 0;
-    std::vector<double> h_a;  // heuristic cache for layer A
-    double dh_len = 0.0;      // lower bound of drop -> home
-    const JointVector* home;
+    const LayerCosts* costs = nullptr;  // null: plain search, straight-line heuristic
+    const JointVector* home = nullptr;
 
     template <class F>
     void forEachEdge(std::uint64_t u, F&& f) {
@@ -338,7 +350,8 @@ struct McrPlanner::Impl {
             if (conn.state == kInvalid) continue;
             f(pack(kPre, static_cast<std::uint64_t>(cand), 0), conn.len,
               pack(kPreConn, static_cast<std::uint64_t>(cand), static_cast<std::uint64_t>(i)),
-              conn.state == kValid ? &conn.label : nullptr, nullptr);
+              conn.state == kValid ? &conn.label : nullptr,
+              &oc->cands[static_cast<std::size_t>(cand)].pregrasp_hits);
           }
         }
         return;
@@ -349,19 +362,19 @@ struct McrPlanner::Impl {
         case kPre:
           if (cc.approach_state != kInvalid)
             f(pack(kGr, uc, 0), cc.approach_len, pack(kApproach, uc, 0),
-              cc.approach_state == kValid ? &cc.approach_label : nullptr, nullptr);
+              cc.approach_state == kValid ? &cc.approach_label : nullptr, &cc.pregrasp_hits);
           return;
         case kGr:
           if (cc.lift_state != kInvalid)
             f(pack(kLift, uc, 0), cc.lift_len, pack(kLiftEdge, uc, 0),
-              cc.lift_state == kValid ? &cc.lift_label : nullptr, nullptr);
+              cc.lift_state == kValid ? &cc.lift_label : nullptr, &cc.lift_hits);
           return;
         case kLift:
           for (std::size_t i = 0; i < cc.lift_conns.size(); ++i) {
             const Conn& conn = cc.lift_conns[i];
             if (conn.state == kInvalid) continue;
             f(pack(kB, uc, static_cast<std::uint64_t>(conn.v)), conn.len, pack(kLiftConn, uc, i),
-              conn.state == kValid ? &conn.label : nullptr, nullptr);
+              conn.state == kValid ? &conn.label : nullptr, &cc.lift_hits);
           }
           return;
         case kB: {
@@ -471,52 +484,84 @@ struct McrPlanner::Impl {
       return type == kGoal || (type == kC && vertOf(n) == 0);
     }
 
-    double remaining(const CandCache& cc) const {
-      return cc.approach_len + cc.lift_len +
-             (kind == ActionKind::Remove ? cc.lift_drop + dh_len : cc.lift_home);
-    }
-
-    double heuristic(std::uint64_t n) {
-      const std::uint64_t type = typeOf(n);
-      const int v = vertOf(n);
-      if (!oc) return detail::distance(rm.q[static_cast<std::size_t>(v)], *home);
-      switch (type) {
-        case kA: {
-          double& h = h_a[static_cast<std::size_t>(v)];
-          if (h < 0.0) {
-            h = std::numeric_limits<double>::infinity();
-            for (const CandCache& cc : oc->cands)
-              h = std::min(
-                  h, detail::distance(rm.q[static_cast<std::size_t>(v)], cc.cand.grasp.pregrasp) +
-                         remaining(cc));
-          }
-          return h;
-        }
-        case kPre:
-          return remaining(oc->cands[static_cast<std::size_t>(candOf(n))]);
-        case kGr: {
-          const CandCache& cc = oc->cands[static_cast<std::size_t>(candOf(n))];
-          return remaining(cc) - cc.approach_len;
-        }
-        case kLift: {
-          const CandCache& cc = oc->cands[static_cast<std::size_t>(candOf(n))];
-          return remaining(cc) - cc.approach_len - cc.lift_len;
-        }
-        case kB:
-          if (kind != ActionKind::Remove)
-            return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[0]);
-          return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[1]) + dh_len;
-        case kC:
-          return detail::distance(rm.q[static_cast<std::size_t>(v)], rm.q[0]);
-        default:
-          return 0.0;
+    double heuristic(std::uint64_t n) const {
+      const auto v = static_cast<std::size_t>(vertOf(n));
+      if (!oc) return detail::distance(rm.q[v], *home);
+      const auto c = static_cast<std::size_t>(candOf(n));
+      switch (typeOf(n)) {
+        case kA: return costs->a[v];
+        case kPre: return costs->pre[c];
+        case kGr: return costs->gr[c];
+        case kLift: return costs->lift[c];
+        case kB: return costs->b[v];
+        case kC: return costs->c[v];
+        default: return 0.0;
       }
     }
   };
 
+  /// Dijkstra over the roadmap's edges not known invalid: d holds the sources' values (others
+  /// infinite) and receives each vertex's least value of source value + roadmap distance.
+  void roadmapDistances(const Roadmap& rm, std::vector<double>& d) {
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    for (std::size_t v = 0; v < d.size(); ++v)
+      if (d[v] < kInf) open.emplace(d[v], static_cast<int>(v));
+    while (!open.empty()) {
+      const auto [du, u] = open.top();
+      open.pop();
+      if (du > d[static_cast<std::size_t>(u)]) continue;
+      for (int e : rm.adj[static_cast<std::size_t>(u)]) {
+        const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
+        if (ed.state == kInvalid) continue;
+        const int w = ed.u == u ? ed.v : ed.u;
+        double& dw = d[static_cast<std::size_t>(w)];
+        if (du + ed.len < dw) {
+          dw = du + ed.len;
+          open.emplace(dw, w);
+        }
+      }
+    }
+  }
+
+  /// The query graph's exact remaining length with labels ignored and every edge not known
+  /// invalid kept: a consistent lower bound for the search, infinite where no goal is left.
+  void layerCosts(const Roadmap& rm, const ObjectCache& oc, ActionKind kind, LayerCosts& h) {
+    const std::size_t n = rm.q.size();
+    h.c.assign(n, kInf);
+    h.b.assign(n, kInf);
+    h.a.assign(n, kInf);
+    if (kind == ActionKind::Remove) {
+      h.c[0] = 0.0;
+      roadmapDistances(rm, h.c);
+      h.b[1] = rm.dh_free ? rm.dh_len : h.c[1];
+    } else {
+      h.b[0] = 0.0;  // carried home
+    }
+    roadmapDistances(rm, h.b);
+    const std::size_t nc = oc.cands.size();
+    h.pre.assign(nc, kInf);
+    h.gr.assign(nc, kInf);
+    h.lift.assign(nc, kInf);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const CandCache& cc = oc.cands[c];
+      for (const Conn& conn : cc.lift_conns)
+        if (conn.state != kInvalid)
+          h.lift[c] = std::min(h.lift[c], conn.len + h.b[static_cast<std::size_t>(conn.v)]);
+      if (cc.lift_state != kInvalid) h.gr[c] = cc.lift_len + h.lift[c];
+      if (cc.approach_state != kInvalid) h.pre[c] = cc.approach_len + h.gr[c];
+      for (const Conn& conn : cc.pre_conns)
+        if (conn.state != kInvalid) {
+          double& a = h.a[static_cast<std::size_t>(conn.v)];
+          a = std::min(a, conn.len + h.pre[c]);
+        }
+    }
+    roadmapDistances(rm, h.a);
+  }
+
   void ensureDropHome(ArmId arm, Roadmap& rm) {
     if (rm.dh_known) return;
-    Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, {}, 0.0, &rm.q[0]};
+    Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, nullptr, &rm.q[0]};
     const auto r = searchers[static_cast<std::size_t>(arm)].search(g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode,
                                    settings.max_labels);
     rm.dh_known = true;
@@ -624,6 +669,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
   const detail::QueryMeter finish(world, q.arm);  // the first query of an arm builds its roadmap
   Roadmap& rm = roadmap(q.arm);
   McrSearcher& searcher = searchers[static_cast<std::size_t>(q.arm)];
+  LayerCosts& costs = layer_costs[static_cast<std::size_t>(q.arm)];
   MotionResult result;
   ObjectCache* oc = &objectCache(q.arm, q.object, rm);
   if (oc->cands.empty()) {
@@ -631,6 +677,8 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     return finish(result);
   }
   const ObjectSet keep = detail::keepMask(q.object, q.gone);
+  ObjectSet self;
+  self.set(static_cast<std::size_t>(q.object));
   std::uint64_t& cert_checks = result.stats.certification_checks;
   int densified = 0;
 
@@ -645,15 +693,8 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     McrSearchResult sr;
     for (;;) {
       if (q.kind == ActionKind::Remove) ensureDropHome(q.arm, rm);
-      Graph g{*this,
-              q.arm,
-              rm,
-              oc,
-              q.kind,
-              0,
-              std::vector<double>(rm.q.size(), -1.0),
-              rm.dh_free ? rm.dh_len : detail::distance(rm.q[1], rm.q[0]),
-              &rm.q[0]};
+      layerCosts(rm, *oc, q.kind, costs);
+      Graph g{*this, q.arm, rm, oc, q.kind, 0, &costs, &rm.q[0]};
       sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, settings.mcr_mode,
                            settings.max_labels, q.avoid);
       ++result.stats.paths_computed;
@@ -762,7 +803,10 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
         continue;
       }
       if (!*ref.certified) {
-        const auto r = detail::certify(world, q.arm, pts[i], pts[i + 1], ref.attached, cert_checks);
+        // Roadmap edges serve every object; the rest belong to this object's cache, whose
+        // labels never count the object itself.
+        const auto r = detail::certify(world, q.arm, pts[i], pts[i + 1], ref.attached, cert_checks,
+                                       ref.roadmap ? ObjectSet{} : self);
         *ref.certified = true;
         *ref.label = r.hits;
         *ref.state = r.fixed_collision ? kInvalid : kValid;

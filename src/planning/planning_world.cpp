@@ -52,9 +52,9 @@ class CollisionPlanningWorld final : public PlanningWorld {
     return world_.checkCarriedMotion(arm, a, b, resolution, attached, stop_on_fixed);
   }
   collision::CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                       const collision::Attachment* attached,
-                                       bool stop_on_fixed) override {
-    return world_.certifyMotion(arm, a, b, attached, stop_on_fixed);
+                                       const collision::Attachment* attached, bool stop_on_fixed,
+                                       const ObjectSet& ignore) override {
+    return world_.certifyMotion(arm, a, b, attached, stop_on_fixed, ignore);
   }
   bool symmetricAboutZ(ObjectId object) const override {
     return world_.scene().objects.at(static_cast<std::size_t>(object)).shape.type ==

@@ -364,7 +364,7 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
       set.reset();
       for (std::size_t i = 0; i + 1 < path->waypoints.size() && !fixed; ++i) {
         const auto r = detail::certify(world, q.arm, path->waypoints[i], path->waypoints[i + 1],
-                                       path->carriedOn(i) ? att : nullptr, cert_checks);
+                                       path->carriedOn(i) ? att : nullptr, cert_checks, ~keep);
         if (r.fixed_collision) {
           fixed = true;
           back_fixed = i >= back_from;

@@ -410,6 +410,7 @@ TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
   CollisionSettings inflated;
   inflated.padding += inflated.certify_margin + 0.004;
   CollisionWorld world(robot, scene), dense(robot, scene), loose(robot, scene, inflated);
+  CollisionWorld ignoring(robot, scene), reference(robot, scene);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Attachment held{0, translation(0.0, 0.0, 0.08)};
@@ -434,12 +435,61 @@ TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
     hits += static_cast<int>(c.hits.count());
     fixed += c.fixed_collision;
     ++compared;
+    // Ignored objects are neither reported nor looked at; the rest is bracketed as before.
+    ObjectSet ignore;
+    for (std::size_t o = 0; o < scene.objects.size(); ++o)
+      if ((rng() & 3u) == 0) ignore.set(o);
+    const std::uint64_t before = ignoring.collisionChecks();
+    const auto ci = ignoring.certifyMotion(arm, a, b, att, false, ignore);
+    const std::uint64_t all_before = reference.collisionChecks();
+    reference.certifyMotion(arm, a, b, att, false);
+    EXPECT_TRUE((ci.hits & ignore).none());
+    EXPECT_TRUE(isSubset(d.hits & ~ignore, ci.hits));
+    EXPECT_TRUE(isSubset(ci.hits, l.hits));
+    EXPECT_TRUE(!d.fixed_collision || ci.fixed_collision);
+    EXPECT_TRUE(!ci.fixed_collision || l.fixed_collision);
+    EXPECT_LE(ignoring.collisionChecks() - before, reference.collisionChecks() - all_before);
   }
   EXPECT_GT(hits, 40);  // the sample exercises both answers
   EXPECT_GT(fixed, 10);
   EXPECT_LT(fixed, compared - 40);
   // Continuous and yet cheaper than the dense sampling it is compared with.
   EXPECT_LT(world.collisionChecks(), dense.collisionChecks() / 4);
+}
+
+// Thin posts (2 mm) that a motion can pass between samples: dense sampling every 0.0005 rad
+// finds what the arm sweeps through, and certifyMotion, which steps much further near nothing,
+// must find all of it. An unsound displacement bound (levers too short) steps over posts here.
+TEST(CollisionWorld, CertifyMotionMissesNoThinPost) {
+  const robot::RobotModel robot = io::loadRobot("dual_ur5");
+  scene::Scene scene;
+  int id = 1;
+  for (double x = 0.2; x < 0.95; x += 0.125)
+    for (double y = -0.6; y < 0.65; y += 0.125)
+      scene.objects.push_back(
+          cylinder("P" + std::string(std::to_string(id++)), x, y, 0.45, 0.002, 0.9));
+  CollisionSettings settings = testing::exactSettings();
+  CollisionWorld world(robot, scene, settings), dense(robot, scene, settings);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Attachment held{0, translation(0.0, 0.0, 0.08)};
+  int found = 0;
+  for (int i = 0; i < 120; ++i) {
+    const ArmId arm = i % 2;
+    JointVector a = robot.arms[arm].home, b = a;
+    for (int j = 0; j < 6; ++j) {
+      a[j] += 1.0 * u(rng);
+      b[j] = a[j] + 0.6 * u(rng);
+    }
+    const Attachment* att = i % 3 == 0 ? &held : nullptr;
+    const auto c = world.certifyMotion(arm, a, b, att, false);
+    const auto d = dense.checkMotion(arm, a, b, 0.0005, att, false);
+    SCOPED_TRACE("motion " + std::to_string(i));
+    EXPECT_TRUE(isSubset(d.hits, c.hits));
+    EXPECT_TRUE(!d.fixed_collision || c.fixed_collision);
+    found += static_cast<int>(d.hits.count());
+  }
+  EXPECT_GT(found, 100);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct ExplicitGraph {
   std::vector<std::vector<int>> adj;
   std::vector<bool> goal;
   bool lazy = false;
+  std::vector<double> h;          // per node; empty: 0
+  std::vector<ObjectSet> bounds;  // per edge, reported while unevaluated; empty: none
 
   template <class F>
   void forEachEdge(std::uint64_t u, F&& f) {
@@ -31,7 +34,8 @@ struct ExplicitGraph {
       if (ed.evaluated && !ed.valid) continue;
       const int v = ed.u == static_cast<int>(u) ? ed.v : ed.u;
       f(static_cast<std::uint64_t>(v), ed.length, static_cast<std::uint64_t>(e),
-        (!lazy || ed.evaluated) && ed.valid ? &ed.label : nullptr, nullptr);
+        (!lazy || ed.evaluated) && ed.valid ? &ed.label : nullptr,
+        bounds.empty() ? nullptr : &bounds[static_cast<std::size_t>(e)]);
     }
   }
   bool evaluateEdge(std::uint64_t token, ObjectSet& label) {
@@ -41,7 +45,30 @@ struct ExplicitGraph {
     return e.valid;
   }
   bool isGoal(std::uint64_t node) const { return goal[node]; }
-  double heuristic(std::uint64_t) const { return 0.0; }
+  double heuristic(std::uint64_t node) const { return h.empty() ? 0.0 : h[node]; }
+  /// Exact distance to a goal over the valid edges, labels ignored (infinite when none is
+  /// reachable): the tightest consistent heuristic.
+  void exactHeuristic() {
+    h.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    for (int v = 0; v < n; ++v)
+      if (goal[v]) h[v] = 0.0;
+    for (int round = 0; round < n; ++round)  // Bellman-Ford: tiny graphs
+      for (const Edge& e : edges)
+        if (e.valid) {
+          h[e.u] = std::min(h[e.u], h[e.v] + e.length);
+          h[e.v] = std::min(h[e.v], h[e.u] + e.length);
+        }
+  }
+  /// Per edge a random subset of its label as the bound known before evaluation.
+  void randomBounds(std::mt19937_64& rng) {
+    bounds.clear();
+    for (const Edge& e : edges) {
+      ObjectSet b;
+      for (std::size_t o = 0; o < e.label.size(); ++o)
+        if (e.label.test(o) && (rng() & 1u)) b.set(o);
+      bounds.push_back(b);
+    }
+  }
   /// A valid, evaluated edge u - v hitting `objects`.
   void add(int u, int v, double length, const std::vector<int>& objects) {
     ObjectSet label;
@@ -160,6 +187,21 @@ TEST_P(McrSearchRandom, ExactMatchesBruteForceOnRandomGraphs) {
     ++found;
     if (expected > 0) ++blocked;
 
+    // A heuristic (exact distance, labels ignored; infinite: pruned) and bounds on unevaluated
+    // labels change how much is evaluated, never the answer.
+    if (lazy) {
+      ExplicitGraph gi = g;
+      for (auto& e : gi.edges) e.evaluated = false;
+      gi.exactHeuristic();
+      gi.randomBounds(rng);
+      const McrSearchResult ri = searcher.search(gi, 0, ObjectSet{}, ignore, McrMode::Exact);
+      ASSERT_TRUE(ri.found) << "trial " << trial;
+      EXPECT_EQ(ri.cover.count(), r.cover.count()) << "trial " << trial;
+      EXPECT_NEAR(ri.length, r.length, 1e-9) << "trial " << trial;
+      expectConsistentPath(gi, ri, ignore);
+      EXPECT_LE(ri.edge_evaluations, r.edge_evaluations) << "trial " << trial;
+    }
+
     // Greedy never beats exact and always finds some path when one exists.
     ExplicitGraph g2 = g;
     for (auto& e : g2.edges) e.evaluated = false;
@@ -257,6 +299,50 @@ TEST(McrSearch, ExactBeatsGreedyOnTheClassicTrap) {
   const auto greedy = s.search(g, 0, ObjectSet{}, ObjectSet{}, McrMode::Greedy);
   ASSERT_TRUE(greedy.found);
   EXPECT_EQ(greedy.cover.count(), 2u);
+}
+
+// A label popped while unevaluated is not evaluated when a label already at its node dominates
+// it: its cover can only grow. 0 -> 1 -> 3 (free, 2) reaches 3 first; 0 -> 2 -> 3 (2.5) is then
+// dominated, and the lazy edge 2 - 3 stays unevaluated.
+TEST(McrSearch, DominatedPendingLabelsAreNotEvaluated) {
+  ExplicitGraph g;
+  g.n = 5;
+  g.adj.resize(5);
+  g.goal = {false, false, false, false, true};
+  g.lazy = true;
+  g.add(0, 1, 1.0, {});
+  g.add(0, 2, 1.0, {});
+  g.add(1, 3, 1.0, {});
+  g.add(2, 3, 1.5, {0});
+  g.add(3, 4, 10.0, {});
+  McrSearcher s;
+  const auto r = s.search(g, 0, ObjectSet{}, ObjectSet{}, McrMode::Exact);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.cover.none());
+  EXPECT_EQ(r.path, (std::vector<std::uint64_t>{0, 1, 3, 4}));
+  EXPECT_TRUE(g.edges[2].evaluated);
+  EXPECT_FALSE(g.edges[3].evaluated);
+}
+
+// Nodes with an infinite heuristic (no goal reachable) are never pushed: with the start pruned
+// the search fails without evaluating anything.
+TEST(McrSearch, InfiniteHeuristicPrunes) {
+  ExplicitGraph g;
+  g.n = 4;
+  g.adj.resize(4);
+  g.goal = {false, false, false, true};
+  g.lazy = true;
+  g.add(0, 1, 0.1, {});
+  g.add(1, 2, 0.1, {});
+  g.add(2, 3, 5.0, {});
+  g.edges[2].valid = false;  // 3 is cut off
+  g.exactHeuristic();
+  EXPECT_EQ(g.h[0], std::numeric_limits<double>::infinity());
+  McrSearcher s;
+  const auto r = s.search(g, 0, ObjectSet{}, ObjectSet{}, McrMode::Exact);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.edge_evaluations, 0u);
+  for (const auto& e : g.edges) EXPECT_FALSE(e.evaluated);
 }
 
 }  // namespace

@@ -107,9 +107,10 @@ class CollisionWorld {
   /// point can move (lever arms from the kinematic chain). What it reports is everything the
   /// arm touches anywhere along the motion, plus what it comes within
   /// settings().certify_margin of: a motion certified free is free everywhere in between, not
-  /// only at its samples.
+  /// only at its samples. Objects in `ignore` are neither looked at nor reported.
   CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                            const Attachment* attached = nullptr, bool stop_on_fixed = true);
+                            const Attachment* attached = nullptr, bool stop_on_fixed = true,
+                            const ObjectSet& ignore = {});
 
   /// True when the two arms (hands, carried objects included) touch each other.
   bool armsCollide(const JointVector& q1, const Attachment* attached1, const JointVector& q2,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <unordered_map>
 #include <vector>
@@ -43,7 +44,8 @@ struct McrSearchResult {
 ///       reported.
 ///   bool evaluateEdge(std::uint64_t token, ObjectSet& label);  // false: edge invalid
 ///   bool isGoal(std::uint64_t node) const;
-///   double heuristic(std::uint64_t node) const;  // consistent lower bound on remaining length
+///   double heuristic(std::uint64_t node) const;  // consistent lower bound on remaining length;
+///                                                // infinite: no goal reachable (pruned)
 ///
 /// The searcher keeps its scratch memory between calls (reuse one per thread).
 class McrSearcher {
@@ -139,9 +141,10 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
   const ObjectSet keep = ~ignore;
   const auto push = [&](std::int32_t id) {
     const Label& l = labels_[static_cast<std::size_t>(id)];
+    const double h = graph.heuristic(l.node);
+    if (!(h < std::numeric_limits<double>::infinity())) return;  // no goal reachable from here
     heap_.push_back({static_cast<std::uint32_t>(l.cover.count()),
-                     static_cast<std::uint32_t>((l.cover & avoid_).count()),
-                     l.g + graph.heuristic(l.node), id});
+                     static_cast<std::uint32_t>((l.cover & avoid_).count()), l.g + h, id});
     std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>{});
   };
   labels_.push_back({start, start_label & keep, 0.0, -1, LabelState::Pending, 0});
@@ -156,6 +159,11 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
     Label* l = &labels_[static_cast<std::size_t>(id)];
     if (l->state == LabelState::Dead) continue;
     if (l->state == LabelState::Pending) {
+      // Its cover can only grow: a label dominated already needs no evaluation.
+      if (dominated(l->node, l->cover, l->g, mode)) {
+        l->state = LabelState::Dead;
+        continue;
+      }
       ObjectSet edge_label;
       ++result.edge_evaluations;
       if (!graph.evaluateEdge(l->token, edge_label)) {

@@ -46,12 +46,15 @@ class PlanningWorld {
   }
   /// As collision::CollisionWorld::certifyMotion: a check of the straight motion fine enough
   /// that a motion certified free is free everywhere in between. The default samples with
-  /// checkMotion at resolution 0.0025 (for test worlds without a displacement bound).
+  /// checkMotion at resolution 0.0025 (for test worlds without a displacement bound). Objects
+  /// in `ignore` are not reported.
   virtual collision::CheckResult certifyMotion(ArmId arm, const JointVector& a,
                                                const JointVector& b,
                                                const collision::Attachment* attached,
-                                               bool stop_on_fixed) {
-    return checkMotion(arm, a, b, 0.0025, attached, stop_on_fixed);
+                                               bool stop_on_fixed, const ObjectSet& ignore) {
+    auto r = checkMotion(arm, a, b, 0.0025, attached, stop_on_fixed);
+    r.hits &= ~ignore;
+    return r;
   }
   /// True when `object`'s geometry is symmetric about its frame's z axis (an upright cylinder):
   /// attachments that differ only by a rotation about that axis then collide alike, so the
