@@ -208,6 +208,12 @@ struct ArmData {
   struct Group {
     Aabb box;
     std::vector<int> members;
+    int joint = -1;  // the joint frame carrying it (-1: the arm's base)
+    /// A sphere holding its bodies' capsules, in that frame, and its per-joint levers (the
+    /// largest of its bodies').
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+    std::vector<double> lever;
   };
   std::vector<Group> groups;
   std::vector<int> group_of;  // per body
@@ -226,8 +232,12 @@ struct ArmData {
   std::vector<double> travel;                     // per joint: |b - a|
   bool carrying = false;
   std::vector<double> carried_lever, carried_growth;  // per joint
-  std::vector<std::vector<double>> growth;            // per body, per joint
-  std::vector<double> suffix;          // per body, per joint + 1 (stepSweeps)
+  std::vector<double> growth;          // per group, per joint
+  std::vector<double> suffix;          // per group, per joint + 1 (stepSweeps)
+  std::array<Eigen::Vector3d, robot::kMaxArmDof> axis_org, axis_dir;  // posed joint axes
+  /// Per body: its bounding capsule lies on the axis of the joint after its own, so that
+  /// joint turns it into itself (relative to bodies it carries, distances do not change).
+  std::vector<char> on_next_axis;
   std::vector<double> carried_suffix;  // per joint + 1
 };
 
@@ -406,6 +416,43 @@ struct CollisionWorld::Impl {
     return sep > margin ? std::max(lb, sep) : -1.0;
   }
 
+  /// A second bound for a self pair (bodies i, j) over a step of at most `span`: the gap of
+  /// their bounding capsules along the axis through their nearest points, n, shrinks only as
+  /// fast as the distal body's capsule moves along n relative to the proximal one. A joint
+  /// turning about an axis z moves a point at distance r from it by at most r |n x z| along
+  /// n (r from the capsule's segment ends: the velocity is affine along the segment), |n x z|
+  /// grows at most by how far the joints between turn z, and a joint the proximal capsule
+  /// lies on the axis of does not count (it turns that capsule into itself). Returns the step
+  /// this allows (0: no bound, the capsules overlap).
+  double directionalStep(ArmData& d, int i, int j, double span) {
+    if (d.body_joint[i] < d.body_joint[j]) std::swap(i, j);  // i distal
+    const Body& x = d.bodies[static_cast<std::size_t>(i)];
+    const Body& y = d.bodies[static_cast<std::size_t>(j)];
+    Eigen::Vector3d cx, cy;
+    const double dist = std::sqrt(detail::segmentClosestPoints(x.a, x.b, y.a, y.b, cx, cy));
+    const double gap = dist - x.bound.radius - y.bound.radius;
+    if (!(gap > 0.0) || !(dist > 1e-12)) return 0.0;
+    const Eigen::Vector3d n = (cx - cy) / dist;
+    const int first = d.body_joint[static_cast<std::size_t>(j)] + 1;
+    const int skip = d.on_next_axis[static_cast<std::size_t>(j)] ? first : -1;
+    const double* growth =
+        d.growth.data() + static_cast<std::size_t>(d.group_of[static_cast<std::size_t>(i)]) *
+                              d.travel.size();
+    double rate = 0.0, turn = 0.0;
+    for (int k = first; k <= d.body_joint[static_cast<std::size_t>(i)]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (k == skip || d.travel[kk] == 0.0) continue;
+      const Eigen::Vector3d& o = d.axis_org[kk];
+      const Eigen::Vector3d& z = d.axis_dir[kk];
+      const double r = std::sqrt(std::max((x.a - o).cross(z).squaredNorm(),
+                                          (x.b - o).cross(z).squaredNorm())) +
+                       span * growth[kk];
+      rate += d.travel[kk] * r * std::min(1.0, n.cross(z).norm() + turn);
+      turn += d.travel[kk] * span;
+    }
+    return rate > 0.0 ? gap / rate : span;
+  }
+
   /// At the posed configuration of a motion with the sweeps in `d`: adds the removable objects
   /// within the margin to `out.hits` and sets out.fixed_collision (fixed geometry is skipped
   /// once it is set); returns how far (in motion parameter, at most `limit`) the motion can
@@ -454,7 +501,17 @@ struct CollisionWorld::Impl {
           fixed = obstacle(d.parked[p], nullptr, nullptr, 0);
       for (std::size_t k = 0; k < d.self_pairs.size() && !fixed; ++k) {
         const auto [i, j] = d.self_pairs[k];
-        fixed = pair(d.bodies[i], d.bodies[j], d.self_sweep[k]);
+        const double sweep = d.self_sweep[k];
+        if (sweep <= 0.0) {
+          fixed = collide(d.bodies[i], d.bodies[j]);
+          continue;
+        }
+        const double c = clearance(d.bodies[i], d.bodies[j], step * sweep);
+        if (c < 0.0) {
+          fixed = true;
+        } else if (c < step * sweep) {
+          step = std::min(step, std::max(c / sweep, directionalStep(d, i, j, limit)));
+        }
       }
       if (d.carried)
         for (std::size_t i = 0; i < d.bodies.size() && !fixed; ++i)
@@ -481,17 +538,18 @@ struct CollisionWorld::Impl {
     d.carried_lever.resize(dof);
     for (std::size_t j = 0; j < dof; ++j)
       d.carried_lever[j] = carrying ? d.tcp_lever[j] + carried_extra : 0.0;
-    const auto growth = [&](const std::vector<double>& lever, std::vector<double>& g) {
-      g.assign(dof, 0.0);
+    const auto growth = [&](const std::vector<double>& lever, double* g) {
       double acc = 0.0;
       for (std::size_t j = dof; j-- > 0;) {
         g[j] = acc;
         acc += lever[j] * d.travel[j];
       }
     };
-    d.growth.resize(d.bodies.size());
-    for (std::size_t i = 0; i < d.bodies.size(); ++i) growth(d.lever[i], d.growth[i]);
-    growth(d.carried_lever, d.carried_growth);
+    d.growth.resize(d.groups.size() * dof);
+    for (std::size_t g = 0; g < d.groups.size(); ++g)
+      growth(d.groups[g].lever, d.growth.data() + g * dof);
+    d.carried_growth.resize(dof);
+    growth(d.carried_lever, d.carried_growth.data());
   }
 
   /// The sweeps (ArmData::sweep and the rest) of a step of at most `span` from the posed
@@ -502,15 +560,17 @@ struct CollisionWorld::Impl {
   void stepSweeps(const robot::ArmModel& model, ArmId arm, double span) {
     ArmData& d = arms[arm];
     const std::size_t dof = d.travel.size(), stride = dof + 1;
-    std::array<Eigen::Vector3d, robot::kMaxArmDof> org, dir;
+    auto& org = d.axis_org;
+    auto& dir = d.axis_dir;
     for (std::size_t j = 0; j < dof; ++j) {
       org[j] = d.joint_frames[j].translation();
       dir[j] = d.joint_frames[j].linear() * model.joints[j].axis;
     }
-    // suffix[j]: displacement bound through joints j.. (0 past the body's last joint).
+    // suffix[j]: displacement bound through joints j.. (0 past the last joint moving it), for
+    // points within `radius` of the segment pa-pb.
     const auto levers = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, double radius,
-                            int last, const std::vector<double>& lever,
-                            const std::vector<double>& growth, double* suffix) {
+                            int last, const double* lever, const double* growth,
+                            double* suffix) {
       double acc = 0.0;
       const auto top = static_cast<std::size_t>(std::min<int>(last + 1, static_cast<int>(dof)));
       std::fill(suffix + top, suffix + stride, 0.0);
@@ -525,16 +585,22 @@ struct CollisionWorld::Impl {
       }
       return acc;
     };
-    d.suffix.resize(d.bodies.size() * stride);
+    d.suffix.resize(d.groups.size() * stride);
     d.carried_suffix.resize(stride);
-    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
-      const Body& body = d.bodies[i];
-      d.sweep[i] = levers(body.a, body.b, body.bound.radius, d.body_joint[i], d.lever[i],
-                          d.growth[i], d.suffix.data() + i * stride);
+    d.group_sweep.resize(d.groups.size());
+    for (std::size_t g = 0; g < d.groups.size(); ++g) {
+      const auto& group = d.groups[g];
+      const Eigen::Vector3d c =
+          (group.joint < 0 ? d.base_pose : d.joint_frames[static_cast<std::size_t>(group.joint)]) *
+          group.center;
+      d.group_sweep[g] = levers(c, c, group.radius, group.joint, group.lever.data(),
+                                d.growth.data() + g * dof, d.suffix.data() + g * stride);
     }
+    for (std::size_t i = 0; i < d.bodies.size(); ++i)
+      d.sweep[i] = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
     d.carried_sweep = d.carrying && d.carried
                           ? levers(d.carried->a, d.carried->b, d.carried->bound.radius,
-                                   d.tip_joint, d.carried_lever, d.carried_growth,
+                                   d.tip_joint, d.carried_lever.data(), d.carried_growth.data(),
                                    d.carried_suffix.data())
                           : 0.0;
     if (!(d.carrying && d.carried)) std::fill(d.carried_suffix.begin(), d.carried_suffix.end(), 0.0);
@@ -543,16 +609,12 @@ struct CollisionWorld::Impl {
     for (std::size_t k = 0; k < d.self_pairs.size(); ++k) {
       const auto [p, q] = d.self_pairs[k];
       const auto after = static_cast<std::size_t>(std::min(d.body_joint[p], d.body_joint[q]) + 1);
-      d.self_sweep[k] = d.suffix[static_cast<std::size_t>(p) * stride + after] +
-                        d.suffix[static_cast<std::size_t>(q) * stride + after];
+      d.self_sweep[k] =
+          d.suffix[static_cast<std::size_t>(d.group_of[p]) * stride + after] +
+          d.suffix[static_cast<std::size_t>(d.group_of[q]) * stride + after];
     }
     for (std::size_t i = 0; i < d.bodies.size(); ++i)
       d.carried_rel[i] = d.carried_suffix[static_cast<std::size_t>(d.body_joint[i] + 1)];
-    d.group_sweep.assign(d.groups.size(), 0.0);
-    for (std::size_t i = 0; i < d.bodies.size(); ++i) {
-      double& gs = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
-      gs = std::max(gs, d.sweep[i]);
-    }
     d.max_sweep = d.carrying ? d.carried_sweep : 0.0;
     for (double w : d.group_sweep) d.max_sweep = std::max(d.max_sweep, w);
   }
@@ -668,6 +730,17 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       d.lever.push_back(bodyLever(model, b));
       d.body_joint.push_back(model.links[static_cast<std::size_t>(b.link)].joint);
     }
+    for (int i = 0; i < n_bodies; ++i) {
+      const int next = d.body_joint[static_cast<std::size_t>(i)] + 1;
+      bool on = false;
+      if (next < model.dof()) {
+        const auto& jn = model.joints[static_cast<std::size_t>(next)];
+        const Eigen::Vector3d p = jn.origin.translation(), z = jn.origin.linear() * jn.axis;
+        const Body& body = d.bodies[static_cast<std::size_t>(i)];
+        on = (body.link_a - p).cross(z).norm() < 1e-9 && (body.link_b - p).cross(z).norm() < 1e-9;
+      }
+      d.on_next_axis.push_back(on);
+    }
     d.tcp_lever = tcpLever(model);
     for (int i = 0; i < n_bodies; ++i) {
       std::size_t g = 0;
@@ -676,6 +749,24 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       if (g == d.groups.size()) d.groups.push_back({});
       d.groups[g].members.push_back(i);
       d.group_of.push_back(static_cast<int>(g));
+    }
+    for (auto& group : d.groups) {
+      group.joint = d.body_joint[static_cast<std::size_t>(group.members.front())];
+      Aabb ends;
+      for (int i : group.members) {
+        ends.extend({d.bodies[i].link_a, d.bodies[i].link_a});
+        ends.extend({d.bodies[i].link_b, d.bodies[i].link_b});
+      }
+      group.center = 0.5 * (ends.lo + ends.hi);
+      group.lever.assign(static_cast<std::size_t>(model.dof()), 0.0);
+      for (int i : group.members) {
+        const Body& body = d.bodies[i];
+        group.radius = std::max(group.radius, std::max((body.link_a - group.center).norm(),
+                                                       (body.link_b - group.center).norm()) +
+                                                  body.bound.radius);
+        for (std::size_t j = 0; j < group.lever.size(); ++j)
+          group.lever[j] = std::max(group.lever[j], d.lever[i][j]);
+      }
     }
     for (const auto& [i, j] : d.self_pairs) {
       const int g = d.group_of[j];

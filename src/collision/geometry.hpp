@@ -95,16 +95,20 @@ inline BoundingCapsule boundingCapsule(const Shape& shape) noexcept {
   return out;
 }
 
-/// Squared distance between segments p1-q1 and p2-q2 (closest points by clamped parameters,
-/// as in Ericson, Real-Time Collision Detection, 5.1.9).
-inline double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
-                                     const Eigen::Vector3d& p2,
-                                     const Eigen::Vector3d& q2) noexcept {
+/// Squared distance between segments p1-q1 and p2-q2, with closest points c1 and c2 (clamped
+/// parameters, as in Ericson, Real-Time Collision Detection, 5.1.9).
+inline double segmentClosestPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
+                                   const Eigen::Vector3d& p2, const Eigen::Vector3d& q2,
+                                   Eigen::Vector3d& c1, Eigen::Vector3d& c2) noexcept {
   const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   constexpr double kEps = 1e-18;
   double s = 0.0, t = 0.0;
-  if (a <= kEps && e <= kEps) return r.squaredNorm();
+  if (a <= kEps && e <= kEps) {
+    c1 = p1;
+    c2 = p2;
+    return r.squaredNorm();
+  }
   if (a <= kEps) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -124,7 +128,17 @@ inline double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vec
       }
     }
   }
-  return (p1 + s * d1 - (p2 + t * d2)).squaredNorm();
+  c1 = p1 + s * d1;
+  c2 = p2 + t * d2;
+  return (c1 - c2).squaredNorm();
+}
+
+/// Squared distance between segments [p1, q1] and [p2, q2].
+inline double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
+                                     const Eigen::Vector3d& p2,
+                                     const Eigen::Vector3d& q2) noexcept {
+  Eigen::Vector3d c1, c2;
+  return segmentClosestPoints(p1, q1, p2, q2, c1, c2);
 }
 
 

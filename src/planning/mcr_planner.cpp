@@ -73,6 +73,12 @@ struct Roadmap {
   std::vector<int> dh_edges;
   double dh_len = 0.0;
   std::vector<std::pair<double, int>> knn_scratch;
+  /// Edges found invalid since the roadmap was built (the distances below depend on them).
+  int invalidations = 0;
+  /// Roadmap distances to home and to drop over the edges not known invalid, as of
+  /// (version, invalidations) = dist_at.
+  std::vector<double> d_home, d_drop;
+  std::pair<int, int> dist_at{-1, -1};
 };
 
 struct Conn {
@@ -117,7 +123,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Heuristic of one query's layered graph: per roadmap vertex for layers A (to the grasp),
 /// B (carrying) and C (returning), per candidate for its pre-grasp, grasp and lift nodes.
 struct LayerCosts {
-  std::vector<double> a, b, c;
+  std::vector<double> a;
+  const std::vector<double>* b = nullptr;  // b[v] + b_tail
+  double b_tail = 0.0;
+  const std::vector<double>* c = nullptr;
   std::vector<double> pre, gr, lift;
 };
 
@@ -215,6 +224,7 @@ struct McrPlanner::Impl {
                           true);
     e.state = r.fixed_collision ? kInvalid : kValid;
     e.label = r.hits;
+    rm.invalidations += e.state == kInvalid;
     ++rm.stats.edges_evaluated;
   }
 
@@ -493,8 +503,8 @@ struct McrPlanner::Impl {
         case kPre: return costs->pre[c];
         case kGr: return costs->gr[c];
         case kLift: return costs->lift[c];
-        case kB: return costs->b[v];
-        case kC: return costs->c[v];
+        case kB: return (*costs->b)[v] + costs->b_tail;
+        case kC: return (*costs->c)[v];
         default: return 0.0;
       }
     }
@@ -526,19 +536,26 @@ struct McrPlanner::Impl {
 
   /// The query graph's exact remaining length with labels ignored and every edge not known
   /// invalid kept: a consistent lower bound for the search, infinite where no goal is left.
-  void layerCosts(const Roadmap& rm, const ObjectCache& oc, ActionKind kind, LayerCosts& h) {
+  void layerCosts(Roadmap& rm, const ObjectCache& oc, ActionKind kind, LayerCosts& h) {
     const std::size_t n = rm.q.size();
-    h.c.assign(n, kInf);
-    h.b.assign(n, kInf);
-    h.a.assign(n, kInf);
-    if (kind == ActionKind::Remove) {
-      h.c[0] = 0.0;
-      roadmapDistances(rm, h.c);
-      h.b[1] = rm.dh_free ? rm.dh_len : h.c[1];
-    } else {
-      h.b[0] = 0.0;  // carried home
+    if (rm.dist_at != std::make_pair(rm.version, rm.invalidations)) {
+      rm.d_home.assign(n, kInf);
+      rm.d_home[0] = 0.0;
+      roadmapDistances(rm, rm.d_home);
+      rm.d_drop.assign(n, kInf);
+      rm.d_drop[1] = 0.0;
+      roadmapDistances(rm, rm.d_drop);
+      rm.dist_at = {rm.version, rm.invalidations};
     }
-    roadmapDistances(rm, h.b);
+    h.c = &rm.d_home;
+    if (kind == ActionKind::Remove) {  // carried to drop, then home
+      h.b = &rm.d_drop;
+      h.b_tail = rm.dh_free ? rm.dh_len : rm.d_home[1];
+    } else {  // carried home
+      h.b = &rm.d_home;
+      h.b_tail = 0.0;
+    }
+    h.a.assign(n, kInf);
     const std::size_t nc = oc.cands.size();
     h.pre.assign(nc, kInf);
     h.gr.assign(nc, kInf);
@@ -547,7 +564,8 @@ struct McrPlanner::Impl {
       const CandCache& cc = oc.cands[c];
       for (const Conn& conn : cc.lift_conns)
         if (conn.state != kInvalid)
-          h.lift[c] = std::min(h.lift[c], conn.len + h.b[static_cast<std::size_t>(conn.v)]);
+          h.lift[c] =
+              std::min(h.lift[c], conn.len + (*h.b)[static_cast<std::size_t>(conn.v)] + h.b_tail);
       if (cc.lift_state != kInvalid) h.gr[c] = cc.lift_len + h.lift[c];
       if (cc.approach_state != kInvalid) h.pre[c] = cc.approach_len + h.gr[c];
       for (const Conn& conn : cc.pre_conns)
@@ -810,7 +828,10 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
         *ref.certified = true;
         *ref.label = r.hits;
         *ref.state = r.fixed_collision ? kInvalid : kValid;
-        if (ref.roadmap) rm.dh_known = false;  // the drop -> home path may have changed
+        if (ref.roadmap) {
+          rm.dh_known = false;  // the drop -> home path may have changed
+          rm.invalidations += *ref.state == kInvalid;
+        }
       }
       if (*ref.state == kInvalid) fixed = true;
       labels.push_back(*ref.label & keep);
