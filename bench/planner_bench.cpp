@@ -151,10 +151,13 @@ int main(int argc, char** argv) {
                 1e3 * roadmap_s / roadmaps, roadmap_checks / roadmaps);
   if (samples.count("mcr") && samples.count("rrtconnect")) {
     int both = 0, mcr_le = 0, mcr_smaller = 0, only_mcr = 0, only_rrt = 0;
+    int sum_mcr = 0, sum_rrt = 0;
     for (const auto& [key, m] : by_query) {
       const int a = m.at("mcr"), b = m.at("rrtconnect");
       if (a >= 0 && b >= 0) {
         ++both;
+        sum_mcr += a;
+        sum_rrt += b;
         if (a <= b) ++mcr_le;
         if (a < b) ++mcr_smaller;
       } else if (a >= 0) {
@@ -167,6 +170,9 @@ int main(int argc, char** argv) {
         "\nqueries found by both: %d; mcr set <= rrtconnect set: %d (%.1f%%), strictly "
         "smaller: %d; found only by mcr: %d, only by rrtconnect: %d\n",
         both, mcr_le, both ? 100.0 * mcr_le / both : 0.0, mcr_smaller, only_mcr, only_rrt);
+    std::printf("on the queries found by both: %d removals by mcr, %d by rrtconnect (mean %.3f, %.3f)\n",
+                sum_mcr, sum_rrt, both ? static_cast<double>(sum_mcr) / both : 0.0,
+                both ? static_cast<double>(sum_rrt) / both : 0.0);
     const double ratio = percentile(
                              [&] {
                                std::vector<double> t;

@@ -238,6 +238,13 @@ struct ArmData {
   /// Per body: its bounding capsule lies on the axis of the joint after its own, so that
   /// joint turns it into itself (relative to bodies it carries, distances do not change).
   std::vector<char> on_next_axis;
+  /// Per body (and the carried object, last): for its capsule's two segment ends, per joint,
+  /// travel * (distance from the axis + growth over the step), valid while reach_at == steps.
+  std::vector<std::array<double, 2 * robot::kMaxArmDof>> reach;
+  std::vector<std::uint64_t> reach_at;
+  std::uint64_t steps = 0;
+  /// The pair that limited the step being taken and the one before (advance).
+  std::pair<const Body*, const Body*> limiter{nullptr, nullptr}, last_limiter{nullptr, nullptr};
   std::vector<double> carried_suffix;  // per joint + 1
 };
 
@@ -416,41 +423,126 @@ struct CollisionWorld::Impl {
     return sep > margin ? std::max(lb, sep) : -1.0;
   }
 
-  /// A second bound for a self pair (bodies i, j) over a step of at most `span`: the gap of
-  /// their bounding capsules along the axis through their nearest points, n, shrinks only as
-  /// fast as the distal body's capsule moves along n relative to the proximal one. A joint
-  /// turning about an axis z moves a point at distance r from it by at most r |n x z| along
-  /// n (r from the capsule's segment ends: the velocity is affine along the segment), |n x z|
-  /// grows at most by how far the joints between turn z, and a joint the proximal capsule
-  /// lies on the axis of does not count (it turns that capsule into itself). Returns the step
-  /// this allows (0: no bound, the capsules overlap).
-  double directionalStep(ArmData& d, int i, int j, double span) {
-    if (d.body_joint[i] < d.body_joint[j]) std::swap(i, j);  // i distal
-    const Body& x = d.bodies[static_cast<std::size_t>(i)];
-    const Body& y = d.bodies[static_cast<std::size_t>(j)];
+  /// How a moving body x may approach y over a step of at most `span` (directionalStep): the
+  /// joints first..last move x relative to y, `skip` (if not -1) turns y into itself, and
+  /// growth[k] bounds how fast x's distance from joint k's axis grows.
+  struct Approach {
+    const double* growth;
+    int first, last, skip;
+    int index;              // x's slot in ArmData::reach (its body; the carried object's is last)
+    bool relative = false;  // y is a body of the arm
+  };
+
+  /// A second step bound for a pair near contact, along a separating direction n fixed relative
+  /// to y: x's extreme points (a box's corners, else its capsule's segment ends with the
+  /// radius) each keep their gap beyond y's support along n until they have moved that far
+  /// along n. A joint turning about an axis z through o moves a point p by at most
+  /// |(p - o) x z| |n x z| along n per radian, the first factor growing by the later joints and
+  /// the second by how far the earlier joints between turn z. Directions tried: between the
+  /// capsules' nearest points, and y's face plane farthest from x. Returns the largest step
+  /// they prove (0: none separates).
+  double directionalStep(ArmData& d, const Body& x, const Body& y, const Approach& m,
+                         double span) {
+    // Candidate directions first: the extreme points are needed only for those that separate.
+    std::array<Eigen::Vector3d, 2> dirs;
+    int n_dirs = 0;
     Eigen::Vector3d cx, cy;
-    const double dist = std::sqrt(detail::segmentClosestPoints(x.a, x.b, y.a, y.b, cx, cy));
-    const double gap = dist - x.bound.radius - y.bound.radius;
-    if (!(gap > 0.0) || !(dist > 1e-12)) return 0.0;
-    const Eigen::Vector3d n = (cx - cy) / dist;
-    const int first = d.body_joint[static_cast<std::size_t>(j)] + 1;
-    const int skip = d.on_next_axis[static_cast<std::size_t>(j)] ? first : -1;
-    const double* growth =
-        d.growth.data() + static_cast<std::size_t>(d.group_of[static_cast<std::size_t>(i)]) *
-                              d.travel.size();
-    double rate = 0.0, turn = 0.0;
-    for (int k = first; k <= d.body_joint[static_cast<std::size_t>(i)]; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      if (k == skip || d.travel[kk] == 0.0) continue;
-      const Eigen::Vector3d& o = d.axis_org[kk];
-      const Eigen::Vector3d& z = d.axis_dir[kk];
-      const double r = std::sqrt(std::max((x.a - o).cross(z).squaredNorm(),
-                                          (x.b - o).cross(z).squaredNorm())) +
-                       span * growth[kk];
-      rate += d.travel[kk] * r * std::min(1.0, n.cross(z).norm() + turn);
-      turn += d.travel[kk] * span;
+    const double dist2 = detail::segmentClosestPoints(x.a, x.b, y.a, y.b, cx, cy);
+    if (dist2 > 1e-24) dirs[n_dirs++] = (cx - cy) / std::sqrt(dist2);
+    if (y.shape.type == ShapeType::Box || y.shape.type == ShapeType::Cylinder) {
+      Eigen::Vector3d n;
+      if (detail::faceSeparation(y.shape, y.world(), x.a, x.b, x.bound.radius, &n) > -1e299)
+        dirs[n_dirs++] = n;
     }
-    return rate > 0.0 ? gap / rate : span;
+    if (n_dirs == 0) return 0.0;
+    // x's extreme points: its capsule's segment ends (with the radius), or a box's corners when
+    // its capsule does not clear y along any candidate.
+    std::array<Eigen::Vector3d, 8> pts;
+    std::array<double, 2> sy;
+    int n_pts = 2;
+    double radius = x.bound.radius;
+    pts[0] = x.a;
+    pts[1] = x.b;
+    bool capsule_clears = false;
+    for (int c = 0; c < n_dirs; ++c) {
+      sy[static_cast<std::size_t>(c)] = detail::support(y.shape, y.world(), dirs[static_cast<std::size_t>(c)]);
+      const auto& n = dirs[static_cast<std::size_t>(c)];
+      capsule_clears |= std::min(n.dot(x.a), n.dot(x.b)) - radius > sy[static_cast<std::size_t>(c)];
+    }
+    if (!capsule_clears) {
+      if (x.shape.type != ShapeType::Box) return 0.0;
+      const Pose& w = x.world();
+      const Eigen::Vector3d h = 0.5 * x.shape.dims;
+      for (int c = 0; c < 8; ++c)
+        pts[static_cast<std::size_t>(c)] =
+            w * Eigen::Vector3d((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(),
+                                (c & 4) ? h.z() : -h.z());
+      n_pts = 8;
+      radius = 0.0;
+    }
+    // Per point and joint: travel * the distance from the axis at the end of the step (cached
+    // per step for the segment ends, which serve every pair of the body).
+    const std::size_t dof = d.travel.size();
+    const auto reachOf = [&](const Eigen::Vector3d& pt, std::size_t k) {
+      const Eigen::Vector3d v = pt - d.axis_org[k];
+      const double along = v.dot(d.axis_dir[k]);
+      return d.travel[k] *
+             (std::sqrt(std::max(0.0, v.squaredNorm() - along * along)) + span * m.growth[k]);
+    };
+    std::array<double, 8 * robot::kMaxArmDof> corner_reach{};
+    const double* reach = corner_reach.data();
+    if (n_pts == 2) {
+      auto& cached = d.reach[static_cast<std::size_t>(m.index)];
+      if (d.reach_at[static_cast<std::size_t>(m.index)] != d.steps) {
+        for (std::size_t k = 0; k < dof && static_cast<int>(k) <= m.last; ++k)
+          if (d.travel[k] != 0.0) {
+            cached[k] = reachOf(x.a, k);
+            cached[dof + k] = reachOf(x.b, k);
+          } else {
+            cached[k] = cached[dof + k] = 0.0;
+          }
+        d.reach_at[static_cast<std::size_t>(m.index)] = d.steps;
+      }
+      reach = cached.data();
+    } else {
+      for (int p = 0; p < n_pts; ++p)
+        for (std::size_t k = 0; k < dof && static_cast<int>(k) <= m.last; ++k)
+          corner_reach[static_cast<std::size_t>(p) * dof + k] =
+              d.travel[k] != 0.0 ? reachOf(pts[static_cast<std::size_t>(p)], k) : 0.0;
+    }
+    std::array<double, robot::kMaxArmDof> turn_before{};
+    double turn = 0.0;
+    for (int k = m.first; k <= m.last; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      turn_before[kk] = turn;
+      if (k != m.skip) turn += d.travel[kk] * span;
+    }
+    double step = 0.0;
+    for (int c = 0; c < n_dirs; ++c) {
+      const Eigen::Vector3d& n = dirs[static_cast<std::size_t>(c)];
+      std::array<double, robot::kMaxArmDof> tilt{};
+      for (int k = m.first; k <= m.last; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        const double cz = n.dot(d.axis_dir[kk]);
+        tilt[kk] = std::min(1.0, std::sqrt(std::max(0.0, 1.0 - cz * cz)) + turn_before[kk]);
+      }
+      double best = span;
+      for (int p = 0; p < n_pts && best > step; ++p) {
+        const double gap = n.dot(pts[static_cast<std::size_t>(p)]) - radius - sy[static_cast<std::size_t>(c)];
+        if (!(gap > 0.0)) {
+          best = 0.0;
+          break;
+        }
+        double rate = 0.0;
+        for (int k = m.first; k <= m.last; ++k)
+          if (k != m.skip)
+            rate += reach[static_cast<std::size_t>(p) * dof + static_cast<std::size_t>(k)] *
+                    tilt[static_cast<std::size_t>(k)];
+        if (rate > 0.0) best = std::min(best, gap / rate);
+      }
+      step = std::max(step, best);
+    }
+    return step;
   }
 
   /// At the posed configuration of a motion with the sweeps in `d`: adds the removable objects
@@ -461,14 +553,32 @@ struct CollisionWorld::Impl {
     ArmData& d = arms[arm];
     double step = limit;
     const double d_max = d.max_sweep;
+    d.limiter = {nullptr, nullptr};
     // One pair: contact, or a step bound from its clearance (sweep: the pair's relative one).
-    const auto pair = [&](const Body& x, const Body& y, double sweep) {
+    const auto pair = [&](const Body& x, const Body& y, double sweep, const Approach& m) {
       if (sweep <= 0.0) return collide(x, y);  // they keep their distance: decide as checkState
       const double c = clearance(x, y, step * sweep);
       if (c < 0.0) return true;
-      if (sweep > 0.0) step = std::min(step, c / sweep);
+      if (!(c < step * sweep)) return false;
+      // The directional bound costs more than the generic one: pairs of the arm (often at a
+      // fixed distance) always try it, an obstacle only when it limited the previous step too.
+      const auto key = std::make_pair(&x, &y);
+      double f = c / sweep;
+      if (m.relative || key == d.last_limiter)
+        f = std::max(f, directionalStep(d, x, y, m, limit));
+      if (f < step) {
+        step = f;
+        d.limiter = key;
+      }
       return false;
     };
+    const std::size_t dof = d.travel.size();
+    const auto bodyApproach = [&](std::size_t i, int first, int skip) {
+      return Approach{d.growth.data() + static_cast<std::size_t>(d.group_of[i]) * dof, first,
+                      d.body_joint[i], skip, static_cast<int>(i)};
+    };
+    const int carried_index = static_cast<int>(d.bodies.size());
+    const Approach carried_approach{d.carried_growth.data(), 0, d.tip_joint, -1, carried_index};
     // A static obstacle against every body (and the carried object); true on contact.
     const auto obstacle = [&](const Body& y, const Body* for_carried, const char* excluded,
                               int n_cells) {
@@ -481,10 +591,11 @@ struct CollisionWorld::Impl {
         if (gk > margin && gk >= step * d.group_sweep[k]) continue;
         for (int i : d.groups[k].members)
           if (!(excluded && excluded[static_cast<std::size_t>(i) * static_cast<std::size_t>(n_cells)]) &&
-              pair(d.bodies[i], y, d.sweep[i]))
+              pair(d.bodies[i], y, d.sweep[i], bodyApproach(static_cast<std::size_t>(i), 0, -1)))
             return true;
       }
-      return d.carried && pair(*d.carried, for_carried ? *for_carried : y, d.carried_sweep);
+      return d.carried &&
+             pair(*d.carried, for_carried ? *for_carried : y, d.carried_sweep, carried_approach);
     };
     if (!out.fixed_collision) {
       const int n_cells = static_cast<int>(cells.size());
@@ -499,29 +610,35 @@ struct CollisionWorld::Impl {
       if (parked_gap <= settings.certify_margin || parked_gap < step * d_max)
         for (std::size_t p = 0; p < d.parked.size() && !fixed; ++p)
           fixed = obstacle(d.parked[p], nullptr, nullptr, 0);
+      // Self pairs: the distal body approaches the proximal one through the joints between;
+      // a first joint the proximal body lies on the axis of turns it into itself.
+      const auto after = [&](std::size_t j) {
+        const int first = d.body_joint[j] + 1;
+        return std::make_pair(first, d.on_next_axis[j] ? first : -1);
+      };
       for (std::size_t k = 0; k < d.self_pairs.size() && !fixed; ++k) {
-        const auto [i, j] = d.self_pairs[k];
-        const double sweep = d.self_sweep[k];
-        if (sweep <= 0.0) {
-          fixed = collide(d.bodies[i], d.bodies[j]);
-          continue;
-        }
-        const double c = clearance(d.bodies[i], d.bodies[j], step * sweep);
-        if (c < 0.0) {
-          fixed = true;
-        } else if (c < step * sweep) {
-          step = std::min(step, std::max(c / sweep, directionalStep(d, i, j, limit)));
-        }
+        auto [i, j] = d.self_pairs[k];
+        if (d.body_joint[i] < d.body_joint[j]) std::swap(i, j);  // i distal
+        const auto [first, skip] = after(static_cast<std::size_t>(j));
+        Approach m = bodyApproach(static_cast<std::size_t>(i), first, skip);
+        m.relative = true;
+        fixed = pair(d.bodies[i], d.bodies[j], d.self_sweep[k], m);
       }
       if (d.carried)
         for (std::size_t i = 0; i < d.bodies.size() && !fixed; ++i)
-          if (!d.holds[i]) fixed = pair(*d.carried, d.bodies[i], d.carried_rel[i]);
+          if (!d.holds[i]) {
+            const auto [first, skip] = after(i);
+            fixed = pair(*d.carried, d.bodies[i], d.carried_rel[i],
+                         Approach{d.carried_growth.data(), first, d.tip_joint, skip,
+                                  carried_index, true});
+          }
       out.fixed_collision = fixed;
     }
     for (int o = 0; o < static_cast<int>(removable.size()); ++o) {
       if (o == d.carried_id || out.hits.test(o)) continue;
       if (obstacle(removable[o], nullptr, nullptr, 0)) out.hits.set(o);
     }
+    d.last_limiter = d.limiter;
     return step;
   }
 
@@ -560,6 +677,7 @@ struct CollisionWorld::Impl {
   void stepSweeps(const robot::ArmModel& model, ArmId arm, double span) {
     ArmData& d = arms[arm];
     const std::size_t dof = d.travel.size(), stride = dof + 1;
+    ++d.steps;
     auto& org = d.axis_org;
     auto& dir = d.axis_dir;
     for (std::size_t j = 0; j < dof; ++j) {
@@ -737,7 +855,8 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
         const auto& jn = model.joints[static_cast<std::size_t>(next)];
         const Eigen::Vector3d p = jn.origin.translation(), z = jn.origin.linear() * jn.axis;
         const Body& body = d.bodies[static_cast<std::size_t>(i)];
-        on = (body.link_a - p).cross(z).norm() < 1e-9 && (body.link_b - p).cross(z).norm() < 1e-9;
+        on = body.shape.type != ShapeType::Box &&  // the others are symmetric about that segment
+             (body.link_a - p).cross(z).norm() < 1e-9 && (body.link_b - p).cross(z).norm() < 1e-9;
       }
       d.on_next_axis.push_back(on);
     }
@@ -776,6 +895,8 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       it->js.push_back(j);
     }
     d.sweep.assign(d.bodies.size(), 0.0);
+    d.reach.assign(d.bodies.size() + 1, {});
+    d.reach_at.assign(d.bodies.size() + 1, 0);
     d.carried_rel.assign(d.bodies.size(), 0.0);
     d.self_sweep.assign(d.self_pairs.size(), 0.0);
   }
@@ -846,6 +967,7 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
     carried_extra = attached->tcp_T_object.translation().norm() +
                     detail::shapeExtent(d.carried_bodies[attached->object].shape);
   impl_->startSweeps(arm, a, b, attached != nullptr, carried_extra);
+  d.last_limiter = {nullptr, nullptr};  // each motion on its own: answers independent of history
   CheckResult out;
   out.hits = ignore;  // reported objects are not looked at again
   JointVector& s = d.sample;

@@ -165,14 +165,24 @@ inline double aabbGap(const Aabb& x, const Aabb& y) noexcept {
 /// Lower bound on the distance from a shape with flat faces (a box's six, a cylinder's two
 /// caps), placed at `pose`, to the capsule a-b of radius r: the largest separation of the
 /// capsule from one of the face planes. -infinity for shapes without faces.
+/// With `normal` given, it receives the outward normal of that face plane.
 inline double faceSeparation(const Shape& shape, const Pose& pose, const Eigen::Vector3d& a,
-                             const Eigen::Vector3d& b, double r) noexcept {
+                             const Eigen::Vector3d& b, double r,
+                             Eigen::Vector3d* normal = nullptr) noexcept {
   double best = -1e300;
   const auto axis = [&](int k, double half) {
     const Eigen::Vector3d n = pose.linear().col(k);
     const double c = n.dot(pose.translation());
     const double pa = n.dot(a) - c, pb = n.dot(b) - c;
-    best = std::max({best, std::min(pa, pb) - half - r, -std::max(pa, pb) - half - r});
+    const double above = std::min(pa, pb) - half - r, below = -std::max(pa, pb) - half - r;
+    if (above > best) {
+      best = above;
+      if (normal) *normal = n;
+    }
+    if (below > best) {
+      best = below;
+      if (normal) *normal = -n;
+    }
   };
   if (shape.type == ShapeType::Box) {
     for (int k = 0; k < 3; ++k) axis(k, 0.5 * shape.dims[k]);

@@ -57,14 +57,15 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
               std::uint64_t* certify_checks) {
   for (std::size_t i = 0; i + 2 < points.size(); ++i) {
     for (std::size_t j = points.size() - 1; j >= i + 2; --j) {
-      const auto r = world.checkMotion(arm, points[i], points[j], resolution, attached, true);
-      if (r.fixed_collision) continue;
-      ObjectSet hits = r.hits & keep;
-      if (!isSubset(hits, allowed)) continue;
+      ObjectSet hits;
       if (certify_checks) {
-        const auto c = certify(world, arm, points[i], points[j], attached, *certify_checks, ~keep);
-        if (c.fixed_collision || !isSubset(c.hits & keep, allowed)) continue;
-        hits = c.hits & keep;
+        if (!certifiedShortcut(world, arm, points[i], points[j], attached, allowed, keep,
+                               resolution, *certify_checks, hits))
+          continue;
+      } else {
+        const auto r = world.checkMotion(arm, points[i], points[j], resolution, attached, true);
+        hits = r.hits & keep;
+        if (r.fixed_collision || !isSubset(hits, allowed)) continue;
       }
       points.erase(points.begin() + static_cast<std::ptrdiff_t>(i) + 1,
                    points.begin() + static_cast<std::ptrdiff_t>(j));
@@ -74,6 +75,18 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
       break;
     }
   }
+}
+
+bool certifiedShortcut(PlanningWorld& world, ArmId arm, const JointVector& a, const JointVector& b,
+                       const collision::Attachment* attached, const ObjectSet& allowed,
+                       const ObjectSet& keep, double resolution, std::uint64_t& certify_checks,
+                       ObjectSet& label) {
+  const auto r = world.checkMotion(arm, a, b, resolution, attached, true);
+  if (r.fixed_collision || !isSubset(r.hits & keep, allowed)) return false;
+  const auto c = certify(world, arm, a, b, attached, certify_checks, ~keep);
+  if (c.fixed_collision || !isSubset(c.hits & keep, allowed)) return false;
+  label = c.hits & keep;
+  return true;
 }
 
 collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,

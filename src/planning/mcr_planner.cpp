@@ -703,10 +703,12 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
   // Search, reconstruct, certify every edge of the path; repeat while certification changes
   // what the search relied on.
   std::vector<JointVector> pts;
-  std::vector<ObjectSet> labels;  // labels[i]: segment pts[i] -> pts[i + 1] (certified)
   std::size_t pre = 0, gr = 0, lift = 0, drop = 0;
   const detail::Candidate* cand = nullptr;
-  ObjectSet cover;
+  // The answer: waypoints, the certified label of each segment, the hand's events.
+  std::vector<JointVector> out;
+  std::vector<ObjectSet> out_labels;
+  std::size_t grasp_index = 0, release_index = 0;
   for (int cround = 0;; ++cround) {
     McrSearchResult sr;
     for (;;) {
@@ -735,7 +737,6 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
 
     // Path reconstruction: waypoints, the graph edge of each segment, phase boundaries.
     pts.clear();
-    labels.clear();
     std::vector<SegRef> refs;
     cand = nullptr;
     const auto roadmapRef = [&](int e) {
@@ -811,15 +812,15 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
       }
     }
 
-    // Certification of every segment not certified yet (cached across queries).
-    bool fixed = false;
-    cover.reset();
-    for (std::size_t i = 0; i < refs.size(); ++i) {
+    // The answer, phase by phase (each with its own attachment): shortcuts on the search's
+    // cover, each certified, and where none applies the search path's own segment, certified
+    // (cached across queries). A kept segment that turns out invalid, or hitting more than the
+    // search counted, re-runs the search on the corrected labels; in the last round a larger
+    // cover is accepted.
+    const bool last_round = cround + 1 >= kCertifyRounds;
+    const auto keepSegment = [&](std::size_t i, ObjectSet& label) {
       const SegRef& ref = refs[i];
-      if (!ref.label) {  // cannot happen: every segment follows an evaluated edge
-        fixed = true;
-        continue;
-      }
+      if (!ref.label) return false;  // cannot happen: every segment follows an evaluated edge
       if (!*ref.certified) {
         // Roadmap edges serve every object; the rest belong to this object's cache, whose
         // labels never count the object itself.
@@ -833,52 +834,62 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
           rm.invalidations += *ref.state == kInvalid;
         }
       }
-      if (*ref.state == kInvalid) fixed = true;
-      labels.push_back(*ref.label & keep);
-      cover |= labels.back();
+      label = *ref.label & keep;
+      return *ref.state != kInvalid && (last_round || isSubset(label, sr.cover));
+    };
+    out.clear();
+    out_labels.clear();
+    out.push_back(pts.front());
+    bool redo = false;
+    const auto part = [&](std::size_t a, std::size_t b, const collision::Attachment* att) {
+      for (std::size_t i = a; i < b && !redo;) {
+        std::size_t next = i + 1;
+        ObjectSet label;
+        bool cut = false;
+        if (settings.shortcut)
+          for (std::size_t j = b; j >= i + 2 && !cut; --j)
+            if ((cut = detail::certifiedShortcut(world, q.arm, pts[i], pts[j], att, sr.cover, keep,
+                                                 settings.roadmap_resolution, cert_checks,
+                                                 label)))
+              next = j;
+        if (!cut && !keepSegment(i, label)) {
+          redo = true;
+          return;
+        }
+        out.push_back(pts[next]);
+        out_labels.push_back(label);
+        i = next;
+      }
+    };
+    part(0, pre, nullptr);
+    part(pre, gr, nullptr);
+    grasp_index = out.size() - 1;
+    part(gr, lift, &cand->attachment);
+    if (q.kind == ActionKind::Remove) {
+      part(lift, drop, &cand->attachment);
+      release_index = out.size() - 1;
+      part(drop, pts.size() - 1, nullptr);
+    } else {
+      part(lift, pts.size() - 1, &cand->attachment);  // carried home, held there
+      release_index = out.size();
     }
-    if (!fixed && (isSubset(cover, sr.cover) || cround + 1 >= kCertifyRounds)) break;
-    if (cround + 1 >= kCertifyRounds) {
+    if (!redo) break;
+    if (last_round) {
       result.reason = "no certified path";
       return finish(result);
     }
   }
 
-  // Shortcut the planned parts, each with its own attachment (shortcuts certified too).
-  std::vector<JointVector> out;
-  std::vector<ObjectSet> out_labels;
-  const auto part = [&](std::size_t a, std::size_t b, const collision::Attachment* att) {
-    std::vector<JointVector> p(pts.begin() + static_cast<std::ptrdiff_t>(a),
-                               pts.begin() + static_cast<std::ptrdiff_t>(b) + 1);
-    std::vector<ObjectSet> l(labels.begin() + static_cast<std::ptrdiff_t>(a),
-                             labels.begin() + static_cast<std::ptrdiff_t>(b));
-    if (settings.shortcut)
-      detail::shortcut(world, q.arm, p, l, att, cover, keep, settings.roadmap_resolution,
-                       &cert_checks);
-    if (!out.empty()) p.erase(p.begin());
-    out.insert(out.end(), p.begin(), p.end());
-    out_labels.insert(out_labels.end(), l.begin(), l.end());
-  };
   auto path = std::make_shared<ActionPath>();
   path->arm = q.arm;
   path->object = q.object;
   path->kind = q.kind;
   path->tcp_T_object = cand->attachment.tcp_T_object;
-  part(0, pre, nullptr);
-  part(pre, gr, nullptr);
-  path->grasp_index = out.size() - 1;
-  part(gr, lift, &cand->attachment);
-  if (q.kind == ActionKind::Remove) {
-    part(lift, drop, &cand->attachment);
-    path->release_index = out.size() - 1;
-    part(drop, pts.size() - 1, nullptr);
-  } else {
-    part(lift, pts.size() - 1, &cand->attachment);  // carried home, held there
-    path->release_index = out.size();
-  }
+  path->grasp_index = grasp_index;
+  path->release_index = release_index;
   path->waypoints = std::move(out);
-  // Every segment is certified (the search path's edges, or a certified shortcut): the set is
-  // exactly what the path hits.
+  // Every segment is certified (a kept edge of the search path, or a certified shortcut): the
+  // set is exactly what the path hits.
   for (const auto& l : out_labels) result.blocking_set |= l;
   result.blocking_set &= keep;
   result.status = MotionStatus::Found;

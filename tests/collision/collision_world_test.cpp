@@ -492,5 +492,88 @@ TEST(CollisionWorld, CertifyMotionMissesNoThinPost) {
   EXPECT_GT(found, 100);
 }
 
+// Self collisions met only between samples: random UR5 motions that fold the arm into itself
+// are shifted sideways (bisection on the shift) until they barely touch, so the contact lasts a
+// few dense samples (0.0005 rad). certifyMotion, whose steps for self pairs use their own bound
+// (the gap along the pair's nearest-point axis), must find each one.
+TEST(CollisionWorld, CertifyMotionMissesNoGrazingSelfCollision) {
+  const robot::RobotModel robot = io::loadRobot("dual_ur5");
+  CollisionSettings settings = testing::exactSettings();
+  settings.other_arm_at_home = false;
+  CollisionWorld world(robot, scene::Scene{}, settings), dense(robot, scene::Scene{}, settings);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto selfContact = [&](ArmId arm, const JointVector& a, const JointVector& b,
+                               double resolution = 0.0005) {
+    const double span = (b - a).cwiseAbs().maxCoeff();
+    const int n = static_cast<int>(std::ceil(span / resolution));
+    for (int i = 0; i <= n; ++i) {
+      const JointVector q = a + (b - a) * (static_cast<double>(i) / n);
+      if (dense.checkState(arm, q).fixed_collision)
+        return dense.describeFixedCollision(arm, q).rfind("self", 0) == 0 ? 1 : -1;
+    }
+    return 0;
+  };
+  int grazing = 0;
+  for (int tried = 0; tried < 20000 && grazing < 12; ++tried) {
+    const ArmId arm = tried % 2;
+    JointVector a = robot.arms[arm].home, step(6), shift(6);
+    for (int j = 0; j < 6; ++j) {
+      a[j] += 2.5 * u(rng);
+      step[j] = 1.0 * u(rng);
+      shift[j] = 0.4 * u(rng);
+    }
+    if (selfContact(arm, a, a + step, 0.01) != 1 || selfContact(arm, a, a + step) != 1 ||
+        selfContact(arm, a + shift, a + shift + step) != 0)
+      continue;
+    double lo = 0.0, hi = 1.0;  // lo: touches itself, hi: free
+    for (int k = 0; k < 12; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const int c = selfContact(arm, a + mid * shift, a + mid * shift + step);
+      if (c < 0) break;
+      (c == 1 ? lo : hi) = mid;
+    }
+    const JointVector ga = a + lo * shift, gb = ga + step;
+    if (hi - lo > 1e-3 || dense.checkState(arm, ga).fixed_collision ||
+        dense.checkState(arm, gb).fixed_collision || selfContact(arm, ga, gb) != 1)
+      continue;
+    ++grazing;
+    SCOPED_TRACE("motion " + std::to_string(tried));
+    EXPECT_TRUE(world.certifyMotion(arm, ga, gb, nullptr, true).fixed_collision);
+  }
+  EXPECT_GE(grazing, 12);
+}
+
+// A thin post (capsule r 2 mm, vertical) on the upper arm of a two-joint planar arm (3 m above
+// the table: nothing else near), at radius rho from the elbow axis and angle phi around it; the
+// forearm (capsule r 0.04 over [0.05, 0.25] from the elbow) turns from 0 to 2 rad past it
+// while the shoulder turns too. By hand the forearm's tip reaches 0.29 from the elbow, so the
+// two touch iff rho < 0.292. The contact is a window of about 0.05 rad: certifyMotion must find
+// it (a step bound 3 times too long jumps it) and report nothing for a post 1.5 mm beyond reach.
+TEST(CollisionWorld, CertifyMotionFindsAThinSelfContact) {
+  for (const double phi : {0.7, 1.3})
+    for (const double rho : {0.2915, 0.2935, 0.15}) {
+      robot::ArmModel arm = testing::twoJointArm("R1", translation(0, 0, 3.0));
+      arm.bodies.pop_back();  // no palm
+      robot::CollisionBody post;
+      post.name = "R1_post/0";
+      post.link = 0;
+      post.shape = Shape::capsule(0.002, 0.2);
+      post.origin = translation(0.4 + rho * std::cos(phi), rho * std::sin(phi), 0.0);
+      arm.bodies.push_back(post);
+      arm.self_pairs = {{1, 2}};
+      const robot::RobotModel robot =
+          testing::cell(arm, testing::oneJointArm("R2", translation(0, 2, 0.5)));
+      CollisionWorld world(robot, scene::Scene{}, testing::exactSettings());
+      JointVector a(2), b(2);
+      a << 0.0, 0.0;
+      b << 0.5, 2.0;
+      SCOPED_TRACE("phi " + std::to_string(phi) + " rho " + std::to_string(rho));
+      EXPECT_FALSE(world.checkState(0, a).fixed_collision);
+      EXPECT_FALSE(world.checkState(0, b).fixed_collision);
+      EXPECT_EQ(world.certifyMotion(0, a, b).fixed_collision, rho < 0.292);
+    }
+}
+
 }  // namespace
 }  // namespace duet::collision
