@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -637,17 +638,24 @@ std::vector<MotionResult> McrPlanner::queryAll(const std::vector<MotionQuery>& q
     for (std::size_t i = 0; i < queries.size(); ++i) out[i] = impl_->query(queries[i]);
     return out;
   }
-  // One thread per arm (this one takes arm 0); the first error in query order is rethrown.
+  // One thread per arm (this one takes arm 0); the first error in query order is rethrown. An
+  // error stops the other arm before any later query (earlier ones still run: one of them may
+  // fail first in query order, and that is the error reported).
   std::array<std::exception_ptr, kNumArms> errors;
   std::array<std::size_t, kNumArms> failed_at;
   failed_at.fill(queries.size());
+  std::atomic<std::size_t> first_failure{queries.size()};
   const auto run = [&](std::size_t arm) {
     for (std::size_t i : by_arm[arm]) {
+      if (i > first_failure.load()) return;
       try {
         out[i] = impl_->query(queries[i]);
       } catch (...) {
         errors[arm] = std::current_exception();
         failed_at[arm] = i;
+        std::size_t seen = first_failure.load();
+        while (i < seen && !first_failure.compare_exchange_weak(seen, i)) {
+        }
         return;
       }
     }

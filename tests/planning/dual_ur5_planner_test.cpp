@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "duet/collision/collision_world.hpp"
+#include "duet/core/error.hpp"
 #include "duet/grasp/grasps.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/planning/planner_factory.hpp"
@@ -262,6 +263,37 @@ TEST_P(DualUr5Planners, QueryAllEqualsSequentialQueries) {
   EXPECT_EQ(batch_checks, seq_checks);
   EXPECT_GT(seq_checks[0], 0u);
   EXPECT_GT(seq_checks[1], 0u);
+}
+
+/// An error in queryAll is the one the same queries asked in order raise first, whichever arm's
+/// thread meets it: here arm 1's bad object (query 3) before arm 0's (query 4).
+TEST_P(DualUr5Planners, QueryAllReportsTheFirstErrorInQueryOrder) {
+  const scene::Scene scene = ringWithGap();
+  const ObjectId bad = static_cast<ObjectId>(scene.objects.size()) + 3;
+  const std::vector<MotionQuery> queries = {{0, 4, ActionKind::Remove, {}},
+                                            {1, 4, ActionKind::Remove, {}},
+                                            {0, 1, ActionKind::Remove, {}},
+                                            {1, bad, ActionKind::Remove, {}},
+                                            {0, bad + 1, ActionKind::Remove, {}},
+                                            {1, 1, ActionKind::Remove, {}}};
+  const auto firstError = [&](bool batched) {
+    collision::CollisionWorld world(dualUr5(), scene);
+    PlannerSettings settings = settingsFor(GetParam());
+    settings.threads = 2;
+    auto planner = makeMotionPlanner(settings, world);
+    try {
+      if (batched)
+        planner->queryAll(queries);
+      else
+        for (const auto& q : queries) planner->query(q);
+    } catch (const duet::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string sequential = firstError(false);
+  EXPECT_NE(sequential.find(std::to_string(bad)), std::string::npos) << sequential;
+  for (int run = 0; run < 5; ++run) EXPECT_EQ(firstError(true), sequential);
 }
 
 /// Grasp candidates handed in (KnownGrasps, as the CLI's reachability check computes them)
