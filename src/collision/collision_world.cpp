@@ -397,8 +397,9 @@ struct CollisionWorld::Impl {
   double clearance(const Body& x, const Body& y, double enough) {
     const double margin = settings.certify_margin;
     enough = std::max(enough, margin);
-    double lb = detail::aabbGap(x.box, y.box);
-    if (lb > enough) return lb;
+    const double gap2 = detail::aabbGapSquared(x.box, y.box);
+    if (gap2 > enough * enough) return std::sqrt(gap2);
+    double lb = std::sqrt(gap2);
     const double rr = x.bound.radius + y.bound.radius;
     lb = std::max(lb, std::sqrt(detail::segmentDistanceSquared(x.a, x.b, y.a, y.b)) - rr);
     if (lb > enough) return lb;
@@ -582,13 +583,15 @@ struct CollisionWorld::Impl {
     // A static obstacle against every body (and the carried object); true on contact.
     const auto obstacle = [&](const Body& y, const Body* for_carried, const char* excluded,
                               int n_cells) {
-      const double margin = settings.certify_margin;
-      const double g = detail::aabbGap(d.box, y.box);
-      if (g > margin && g >= step * d_max) return false;
+      const double margin2 = settings.certify_margin * settings.certify_margin;
+      // Far from it: g > margin and g >= step * sweep, compared squared.
+      const auto far = [&](double g2, double sweep) {
+        return g2 > margin2 && g2 >= (step * sweep) * (step * sweep);
+      };
+      if (far(detail::aabbGapSquared(d.box, y.box), d_max)) return false;
       // A group's box bounds its bodies' clearance: skip groups that cannot shorten the step.
       for (std::size_t k = 0; k < d.groups.size(); ++k) {
-        const double gk = detail::aabbGap(d.groups[k].box, y.box);
-        if (gk > margin && gk >= step * d.group_sweep[k]) continue;
+        if (far(detail::aabbGapSquared(d.groups[k].box, y.box), d.group_sweep[k])) continue;
         for (int i : d.groups[k].members)
           if (!(excluded && excluded[static_cast<std::size_t>(i) * static_cast<std::size_t>(n_cells)]) &&
               pair(d.bodies[i], y, d.sweep[i], bodyApproach(static_cast<std::size_t>(i), 0, -1)))

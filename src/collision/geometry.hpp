@@ -158,8 +158,11 @@ inline double shapeExtent(const Shape& shape) noexcept {
 }
 
 /// Gap between two boxes: a lower bound on the distance between anything inside them.
+inline double aabbGapSquared(const Aabb& x, const Aabb& y) noexcept {
+  return (x.lo - y.hi).cwiseMax(y.lo - x.hi).cwiseMax(0.0).squaredNorm();
+}
 inline double aabbGap(const Aabb& x, const Aabb& y) noexcept {
-  return (x.lo - y.hi).cwiseMax(y.lo - x.hi).cwiseMax(0.0).norm();
+  return std::sqrt(aabbGapSquared(x, y));
 }
 
 /// Lower bound on the distance from a shape with flat faces (a box's six, a cylinder's two

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <random>
 #include <thread>
 #include <unordered_map>
@@ -80,6 +79,11 @@ struct Roadmap {
   /// (version, invalidations) = dist_at.
   std::vector<double> d_home, d_drop;
   std::pair<int, int> dist_at{-1, -1};
+  /// The edges not known invalid as adjacency lists in one array (neighbour, length), vertex
+  /// v's from nb_start[v], as of dist_at; and Dijkstra's heap.
+  std::vector<int> nb_start;
+  std::vector<std::pair<int, double>> nb;
+  std::vector<std::pair<double, int>> heap;
 };
 
 struct Conn {
@@ -513,23 +517,26 @@ struct McrPlanner::Impl {
 
   /// Dijkstra over the roadmap's edges not known invalid: d holds the sources' values (others
   /// infinite) and receives each vertex's least value of source value + roadmap distance.
-  void roadmapDistances(const Roadmap& rm, std::vector<double>& d) {
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  void roadmapDistances(Roadmap& rm, std::vector<double>& d) {
+    auto& open = rm.heap;
+    const auto later = std::greater<std::pair<double, int>>{};
+    open.clear();
     for (std::size_t v = 0; v < d.size(); ++v)
-      if (d[v] < kInf) open.emplace(d[v], static_cast<int>(v));
+      if (d[v] < kInf) open.emplace_back(d[v], static_cast<int>(v));
+    std::make_heap(open.begin(), open.end(), later);
     while (!open.empty()) {
-      const auto [du, u] = open.top();
-      open.pop();
-      if (du > d[static_cast<std::size_t>(u)]) continue;
-      for (int e : rm.adj[static_cast<std::size_t>(u)]) {
-        const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
-        if (ed.state == kInvalid) continue;
-        const int w = ed.u == u ? ed.v : ed.u;
+      std::pop_heap(open.begin(), open.end(), later);
+      const auto [du, u] = open.back();
+      open.pop_back();
+      const auto uu = static_cast<std::size_t>(u);
+      if (du > d[uu]) continue;
+      for (int k = rm.nb_start[uu]; k < rm.nb_start[uu + 1]; ++k) {
+        const auto [w, len] = rm.nb[static_cast<std::size_t>(k)];
         double& dw = d[static_cast<std::size_t>(w)];
-        if (du + ed.len < dw) {
-          dw = du + ed.len;
-          open.emplace(dw, w);
+        if (du + len < dw) {
+          dw = du + len;
+          open.emplace_back(dw, w);
+          std::push_heap(open.begin(), open.end(), later);
         }
       }
     }
@@ -540,6 +547,17 @@ struct McrPlanner::Impl {
   void layerCosts(Roadmap& rm, const ObjectCache& oc, ActionKind kind, LayerCosts& h) {
     const std::size_t n = rm.q.size();
     if (rm.dist_at != std::make_pair(rm.version, rm.invalidations)) {
+      rm.nb_start.assign(n + 1, 0);
+      rm.nb.clear();
+      for (std::size_t v = 0; v < n; ++v) {
+        rm.nb_start[v] = static_cast<int>(rm.nb.size());
+        for (int e : rm.adj[v]) {
+          const Edge& ed = rm.edges[static_cast<std::size_t>(e)];
+          if (ed.state != kInvalid)
+            rm.nb.emplace_back(ed.u == static_cast<int>(v) ? ed.v : ed.u, ed.len);
+        }
+      }
+      rm.nb_start[n] = static_cast<int>(rm.nb.size());
       rm.d_home.assign(n, kInf);
       rm.d_home[0] = 0.0;
       roadmapDistances(rm, rm.d_home);

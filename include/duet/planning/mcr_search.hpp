@@ -91,7 +91,11 @@ class McrSearcher {
   ObjectSet avoid_;
 
   std::vector<Label> labels_;
-  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> at_node_;
+  /// Per node reached, the index of its list of labels in lists_ (lists_ keeps its memory from
+  /// search to search; the first lists_used_ are this search's).
+  std::unordered_map<std::uint64_t, std::int32_t> at_node_;
+  std::vector<std::vector<std::int32_t>> lists_;
+  std::size_t lists_used_ = 0;
   std::vector<Entry> heap_;
 };
 
@@ -99,7 +103,7 @@ inline bool McrSearcher::dominated(std::uint64_t node, const ObjectSet& cover, d
                                    McrMode mode) {
   auto it = at_node_.find(node);
   if (it == at_node_.end()) return false;
-  for (std::int32_t id : it->second) {
+  for (std::int32_t id : lists_[static_cast<std::size_t>(it->second)]) {
     const Label& l = labels_[static_cast<std::size_t>(id)];
     if (l.state != LabelState::Alive) continue;
     if (mode == McrMode::Exact) {
@@ -113,7 +117,12 @@ inline bool McrSearcher::dominated(std::uint64_t node, const ObjectSet& cover, d
 
 inline void McrSearcher::insert(std::int32_t label, McrMode mode) {
   Label& nl = labels_[static_cast<std::size_t>(label)];
-  auto& list = at_node_[nl.node];
+  const auto [it, fresh] = at_node_.try_emplace(nl.node, static_cast<std::int32_t>(lists_used_));
+  if (fresh) {
+    if (lists_used_ == lists_.size()) lists_.emplace_back();
+    lists_[lists_used_++].clear();
+  }
+  auto& list = lists_[static_cast<std::size_t>(it->second)];
   std::size_t keep = 0;
   for (std::int32_t id : list) {
     Label& l = labels_[static_cast<std::size_t>(id)];
@@ -137,6 +146,7 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
   avoid_ = avoid & ~ignore;
   labels_.clear();
   at_node_.clear();
+  lists_used_ = 0;
   heap_.clear();
   const ObjectSet keep = ~ignore;
   const auto push = [&](std::int32_t id) {
