@@ -121,8 +121,9 @@ int finish(const task::Plan& plan) {
   return kExitNoSolution;
 }
 
-planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world) {
-  planning::KnownGrasps known;
+planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
+                                            const grasp::GraspSettings& settings) {
+  planning::KnownGrasps known{settings, {}};
   const auto& scene = world.scene();
   for (ObjectId target : scene.targets) {
     std::string why;
@@ -131,9 +132,9 @@ planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world) {
       const auto assigned = scene.assign.find(target);
       if (assigned != scene.assign.end() && assigned->second != arm) continue;
       std::vector<grasp::GraspReport> reports;
-      auto candidates = grasp::graspCandidates(world, arm, target, {}, &reports);
+      auto candidates = grasp::graspCandidates(world, arm, target, settings, &reports);
       reachable = !candidates.empty();
-      known[{arm, target}] = std::move(candidates);
+      known.candidates[{arm, target}] = std::move(candidates);
       if (!reachable) {
         // How many of the object's grasps failed for each reason, most frequent first.
         std::map<std::string, int> counts;

@@ -45,7 +45,8 @@ int finish(const task::Plan& plan);
 
 /// Bad input (exit 2) when no arm has a reachable grasp of some target. Returns the candidates
 /// it computed (default GraspSettings), for the planner to reuse.
-planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world);
+planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
+                                            const grasp::GraspSettings& settings = {});
 
 /// Writes `text` to `path` ("-" = stdout); duet::Error if it cannot.
 void writeText(const std::string& path, const std::string& text);

@@ -30,7 +30,7 @@ std::unique_ptr<GeometricRun> loadGeometric(scene::Scene scene) {
   run->robot = io::loadRobot(robotReference(run->scene));
   io::checkSceneGeometry(run->scene, run->robot);
   run->world = std::make_unique<collision::CollisionWorld>(run->robot, run->scene);
-  run->known_grasps = checkTargetsReachable(*run->world);
+  run->known_grasps = checkTargetsReachable(*run->world, planning::PlannerSettings{}.grasp);
   return run;
 }
 

@@ -10,7 +10,9 @@ class CollisionPlanningWorld final : public PlanningWorld {
  public:
   CollisionPlanningWorld(collision::CollisionWorld& world, const grasp::GraspSettings& settings,
                          KnownGrasps known)
-      : world_(world), settings_(settings), known_(std::move(known)) {}
+      : world_(world), settings_(settings) {
+    if (known.settings == settings) known_ = std::move(known.candidates);
+  }
 
   int numObjects() const override { return static_cast<int>(world_.scene().objects.size()); }
   std::string objectName(ObjectId object) const override {
@@ -70,7 +72,7 @@ class CollisionPlanningWorld final : public PlanningWorld {
   }
   collision::CollisionWorld& world_;
   grasp::GraspSettings settings_;
-  const KnownGrasps known_;
+  std::map<std::pair<ArmId, ObjectId>, std::vector<grasp::GraspCandidate>> known_;
 };
 
 }  // namespace

@@ -297,17 +297,19 @@ TEST_P(DualUr5Planners, QueryAllReportsTheFirstErrorInQueryOrder) {
 }
 
 /// Grasp candidates handed in (KnownGrasps, as the CLI's reachability check computes them)
-/// give the same answers as computing them, with fewer checks.
+/// give the same answers as computing them, with fewer checks; handed in with other grasp
+/// settings they are ignored.
 TEST_P(DualUr5Planners, KnownGraspsGiveTheSameAnswers) {
   const scene::Scene scene = ringWithGap();
   std::string fresh_text, known_text;
   std::uint64_t fresh_checks = 0, known_checks = 0;
   for (const bool use_known : {false, true}) {
     collision::CollisionWorld world(dualUr5(), scene);
-    KnownGrasps known;
+    KnownGrasps known{settingsFor(GetParam()).grasp, {}};
     if (use_known)
       for (ArmId arm = 0; arm < kNumArms; ++arm)
-        known[{arm, 0}] = grasp::graspCandidates(world, arm, 0, settingsFor(GetParam()).grasp);
+        known.candidates[{arm, 0}] =
+            grasp::graspCandidates(world, arm, 0, settingsFor(GetParam()).grasp);
     const std::uint64_t c0 = world.collisionChecks();
     auto planner = makeMotionPlanner(settingsFor(GetParam()), world, known);
     std::string& text = use_known ? known_text : fresh_text;
@@ -317,6 +319,20 @@ TEST_P(DualUr5Planners, KnownGraspsGiveTheSameAnswers) {
   }
   EXPECT_EQ(known_text, fresh_text);
   EXPECT_LT(known_checks, fresh_checks);
+
+  // Candidates computed with other settings are not used: the planner computes its own.
+  collision::CollisionWorld world(dualUr5(), scene);
+  KnownGrasps other{settingsFor(GetParam()).grasp, {}};
+  other.settings.approach_angles = 3;
+  for (ArmId arm = 0; arm < kNumArms; ++arm)
+    other.candidates[{arm, 0}] = grasp::graspCandidates(world, arm, 0, other.settings);
+  const std::uint64_t c0 = world.collisionChecks();
+  auto planner = makeMotionPlanner(settingsFor(GetParam()), world, other);
+  std::string other_text;
+  for (ArmId arm = 0; arm < kNumArms; ++arm)
+    other_text += serialize(planner->query({arm, 0, ActionKind::Grasp, {}, {}}));
+  EXPECT_EQ(other_text, fresh_text);
+  EXPECT_EQ(world.collisionChecks() - c0, fresh_checks);
 }
 
 /// Every answer (both arms, every object, both kinds) on two scenes certifies free once its

@@ -28,6 +28,8 @@ struct GraspSettings {
   double max_joint_step = 1.0;
   /// Joint-space resolution (rad) of the fixed-collision checks along those two motions.
   double motion_resolution = 0.05;
+
+  bool operator==(const GraspSettings&) const = default;
 };
 
 /// A grasp of one object by one arm, mapped to arm configurations by IK.

@@ -67,10 +67,14 @@ class PlanningWorld {
   virtual bool concurrentArms() const { return false; }
 };
 
-/// Grasp candidates already computed for (arm, object) with the planner's GraspSettings, e.g. by
-/// a reachability check before planning: the planning world serves them instead of computing
-/// them again (grasp::graspCandidates is deterministic, so the answers are the same).
-using KnownGrasps = std::map<std::pair<ArmId, ObjectId>, std::vector<grasp::GraspCandidate>>;
+/// Grasp candidates already computed for (arm, object), e.g. by a reachability check before
+/// planning, with the settings they were computed with: a planning world with the same
+/// GraspSettings serves them instead of computing them again (grasp::graspCandidates is
+/// deterministic, so the answers are the same); with other settings it ignores them.
+struct KnownGrasps {
+  grasp::GraspSettings settings;
+  std::map<std::pair<ArmId, ObjectId>, std::vector<grasp::GraspCandidate>> candidates;
+};
 
 /// Adapts `world` (and graspCandidates with `grasp_settings`, or `known` where it has them);
 /// `world` must outlive the result.
