@@ -35,7 +35,7 @@ struct PlannerSettings {
   /// The joint resolution of mcr's edge labels (roadmap, grasp connections, carrying). Labels
   /// only guide the search: every path returned is certified continuously, so a coarser label
   /// costs a re-search at worst, never a missed collision.
-  double roadmap_resolution = 0.1;
+  double roadmap_resolution = 0.2;
   int roadmap_size = 300;  ///< samples per arm valid w.r.t. fixed geometry
   int k_neighbors = 8;     ///< k-nearest edges of each vertex
   /// Roadmap vertices each grasp's pre-grasp and lift configurations connect to (plus home,
