@@ -128,7 +128,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Heuristic of one query's layered graph: per roadmap vertex for layers A (to the grasp),
 /// B (carrying) and C (returning), per candidate for its pre-grasp, grasp and lift nodes.
 struct LayerCosts {
-  std::vector<double> a;
+  /// Layer A, computed when first asked (negative: not yet): the straight line to a pre-grasp
+  /// plus that candidate's exact remainder. The search asks for few vertices of this layer.
+  mutable std::vector<double> a;
   const std::vector<double>* b = nullptr;  // b[v] + b_tail
   double b_tail = 0.0;
   const std::vector<double>* c = nullptr;
@@ -504,7 +506,17 @@ struct McrPlanner::Impl {
       if (!oc) return detail::distance(rm.q[v], *home);
       const auto c = static_cast<std::size_t>(candOf(n));
       switch (typeOf(n)) {
-        case kA: return costs->a[v];
+        case kA: {
+          double& h = costs->a[v];
+          if (h < 0.0) {
+            h = kInf;
+            for (std::size_t k = 0; k < oc->cands.size(); ++k)
+              if (costs->pre[k] < kInf)
+                h = std::min(h, detail::distance(rm.q[v], oc->cands[k].cand.grasp.pregrasp) +
+                                    costs->pre[k]);
+          }
+          return h;
+        }
         case kPre: return costs->pre[c];
         case kGr: return costs->gr[c];
         case kLift: return costs->lift[c];
@@ -542,8 +554,9 @@ struct McrPlanner::Impl {
     }
   }
 
-  /// The query graph's exact remaining length with labels ignored and every edge not known
-  /// invalid kept: a consistent lower bound for the search, infinite where no goal is left.
+  /// The query graph's remaining length with labels ignored and every edge not known invalid
+  /// kept, exact from the pre-grasps on (layer A: see LayerCosts::a): a consistent lower bound
+  /// for the search, infinite where no goal is left.
   void layerCosts(Roadmap& rm, const ObjectCache& oc, ActionKind kind, LayerCosts& h) {
     const std::size_t n = rm.q.size();
     if (rm.dist_at != std::make_pair(rm.version, rm.invalidations)) {
@@ -574,7 +587,7 @@ struct McrPlanner::Impl {
       h.b = &rm.d_home;
       h.b_tail = 0.0;
     }
-    h.a.assign(n, kInf);
+    h.a.assign(n, -1.0);
     const std::size_t nc = oc.cands.size();
     h.pre.assign(nc, kInf);
     h.gr.assign(nc, kInf);
@@ -587,13 +600,7 @@ struct McrPlanner::Impl {
               std::min(h.lift[c], conn.len + (*h.b)[static_cast<std::size_t>(conn.v)] + h.b_tail);
       if (cc.lift_state != kInvalid) h.gr[c] = cc.lift_len + h.lift[c];
       if (cc.approach_state != kInvalid) h.pre[c] = cc.approach_len + h.gr[c];
-      for (const Conn& conn : cc.pre_conns)
-        if (conn.state != kInvalid) {
-          double& a = h.a[static_cast<std::size_t>(conn.v)];
-          a = std::min(a, conn.len + h.pre[c]);
-        }
     }
-    roadmapDistances(rm, h.a);
   }
 
   void ensureDropHome(ArmId arm, Roadmap& rm) {
