@@ -401,12 +401,33 @@ struct CollisionWorld::Impl {
     if (gap2 > enough * enough) return std::sqrt(gap2);
     double lb = std::sqrt(gap2);
     const double rr = x.bound.radius + y.bound.radius;
-    lb = std::max(lb, std::sqrt(detail::segmentDistanceSquared(x.a, x.b, y.a, y.b)) - rr);
+    Eigen::Vector3d cx, cy;
+    const double axes = std::sqrt(detail::segmentClosestPoints(x.a, x.b, y.a, y.b, cx, cy));
+    const double capsules = axes - rr;
+    lb = std::max(lb, capsules);
     if (lb > enough) return lb;
-    if (x.bound.exact && y.bound.exact) return lb > margin ? lb : -1.0;  // lb is exact
+    // Exact: two capsules (spheres), or a capsule and a cylinder whose axis is nearest at an
+    // inner point (then the cylinder's side is where its bounding capsule is).
+    const auto sideOf = [&](const Body& c, const Eigen::Vector3d& at) {
+      if (c.shape.type != ShapeType::Cylinder) return false;
+      const Eigen::Vector3d axis = c.b - c.a;
+      const double s = (at - c.a).dot(axis), len2 = axis.squaredNorm();
+      return s > 1e-9 * len2 && s < (1.0 - 1e-9) * len2;
+    };
+    if ((x.bound.exact || sideOf(x, cx)) && (y.bound.exact || sideOf(y, cy)) &&
+        !(sideOf(x, cx) && sideOf(y, cy)))
+      return capsules > margin ? capsules : -1.0;
     lb = std::max({lb, detail::faceSeparation(x.shape, x.world(), y.a, y.b, y.bound.radius),
                    detail::faceSeparation(y.shape, y.world(), x.a, x.b, x.bound.radius)});
-    if (lb > margin) return lb;  // FCL only to decide a contact, not for a longer step
+    if (lb > margin) return lb;
+    // The separating axis through the capsules' nearest points, with the shapes' own supports.
+    if (axes > 1e-12) {
+      const Eigen::Vector3d n = (cx - cy) / axes;
+      lb = std::max(lb, -detail::support(x.shape, x.world(), -n) -
+                            detail::support(y.shape, y.world(), n));
+      if (lb > margin) return lb;
+    }
+    // FCL only to decide a contact, not for a longer step.
     thread_local fcl::CollisionResultd contact;
     contact.clear();
     if (fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, contact) > 0)
