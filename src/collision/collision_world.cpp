@@ -843,6 +843,11 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       d.joint_T_tcp = tip.offset * model.tip_to_tcp;
     }
     d.sample = JointVector::Zero(model.dof());
+    for (const auto& j : model.joints)  // the step bounds take distances from unit axes
+      DUET_THROW_UNLESS(std::abs(j.axis.norm() - 1.0) < 1e-9,
+                        "collision world: arm " + model.name + ": joint '" + j.name +
+                            "' has an axis of length " + std::to_string(j.axis.norm()) +
+                            ", expected a unit vector");
     const int n_bodies = static_cast<int>(model.bodies.size());
     for (const auto& b : model.bodies) {
       DUET_THROW_UNLESS(b.link >= 0 && b.link < static_cast<int>(model.links.size()),

@@ -575,5 +575,19 @@ TEST(CollisionWorld, CertifyMotionFindsAThinSelfContact) {
     }
 }
 
+// certifyMotion's step bounds take distances from unit joint axes: a hand-built arm with a
+// longer axis is refused with one line naming the joint.
+TEST(CollisionWorld, RefusesNonUnitJointAxes) {
+  robot::RobotModel robot = oneJointCell();
+  robot.arms[0].joints[0].axis = Eigen::Vector3d(0, 0, 2);
+  try {
+    CollisionWorld world(robot, scene::Scene{});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("R1_joint1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unit vector"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace duet::collision

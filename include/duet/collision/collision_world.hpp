@@ -42,8 +42,9 @@ struct CollisionSettings {
   /// inflated by this much (m) for the arm and what it carries; the carried object is checked
   /// against the exact table (it stood on it).
   double padding = 0.0025;
-  /// certifyMotion reports a contact where the arm (or what it carries) comes within this
-  /// distance (m) of the padded geometry, so its steps never shrink below margin / sweep.
+  /// certifyMotion reports a contact where the arm (or what it carries) is within this distance
+  /// (m) of the padded geometry at one of its samples, so its steps never shrink below
+  /// margin / sweep.
   double certify_margin = 0.0005;
 };
 
@@ -105,9 +106,9 @@ class CollisionWorld {
   /// from each sample the motion advances only as far as the clearance of every body to
   /// everything not yet reported allows, using per-body, per-joint bounds on how far a body
   /// point can move (lever arms from the kinematic chain). What it reports is everything the
-  /// arm touches anywhere along the motion, plus what it comes within
-  /// settings().certify_margin of: a motion certified free is free everywhere in between, not
-  /// only at its samples. Objects in `ignore` are neither looked at nor reported.
+  /// arm touches anywhere along the motion, plus what it is within settings().certify_margin
+  /// of at one of its samples: a motion certified free is free everywhere in between, not only
+  /// at its samples. Objects in `ignore` are neither looked at nor reported.
   CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
                             const Attachment* attached = nullptr, bool stop_on_fixed = true,
                             const ObjectSet& ignore = {});
