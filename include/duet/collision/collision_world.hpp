@@ -104,11 +104,14 @@ class CollisionWorld {
 
   /// The straight motion from `a` to `b` checked continuously, by conservative advancement:
   /// from each sample the motion advances only as far as the clearance of every body to
-  /// everything not yet reported allows, using per-body, per-joint bounds on how far a body
-  /// point can move (lever arms from the kinematic chain). What it reports is everything the
-  /// arm touches anywhere along the motion, plus what it is within settings().certify_margin
-  /// of at one of its samples: a motion certified free is free everywhere in between, not only
-  /// at its samples. Objects in `ignore` are neither looked at nor reported.
+  /// everything not yet reported allows. How far a body point can move over a step is bounded
+  /// per rigid group and joint from the step's own configuration (distance from the joint's
+  /// axis, grown by the later joints' levers); a pair near contact may step further by a
+  /// bound along a separating direction (see docs/architecture.md). What it reports is
+  /// everything the arm touches anywhere along the motion, plus what it is within
+  /// settings().certify_margin of at one of its samples: a motion certified free is free
+  /// everywhere in between, not only at its samples. Objects in `ignore` are neither looked at
+  /// nor reported.
   CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
                             const Attachment* attached = nullptr, bool stop_on_fixed = true,
                             const ObjectSet& ignore = {});
