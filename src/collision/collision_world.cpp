@@ -222,8 +222,8 @@ struct ArmData {
     std::vector<int> js;  // the bodies of `group` body i is checked against
   };
   std::vector<SelfGroup> self_groups;  // self_pairs grouped by (i, group of j)
-  std::vector<double> sweep;                  // per body: displacement bound of the motion
-  std::vector<double> group_sweep;            // per group: the largest of its bodies' sweeps
+  /// Per group: how far any of its points can move over the step (stepSweeps).
+  std::vector<double> group_sweep;
   double max_sweep = 0.0;                     // the largest sweep, the carried object's included
   double carried_sweep = 0.0;
   std::vector<double> self_sweep;     // per self pair: bound on the bodies' relative displacement
@@ -615,7 +615,8 @@ struct CollisionWorld::Impl {
         if (far(detail::aabbGapSquared(d.groups[k].box, y.box), d.group_sweep[k])) continue;
         for (int i : d.groups[k].members)
           if (!(excluded && excluded[static_cast<std::size_t>(i) * static_cast<std::size_t>(n_cells)]) &&
-              pair(d.bodies[i], y, d.sweep[i], bodyApproach(static_cast<std::size_t>(i), 0, -1)))
+              pair(d.bodies[i], y, d.group_sweep[k],
+                   bodyApproach(static_cast<std::size_t>(i), 0, -1)))
             return true;
       }
       return d.carried &&
@@ -666,8 +667,9 @@ struct CollisionWorld::Impl {
     return step;
   }
 
-  /// Per motion a -> b: the joints' travel and, per body and joint, how fast the body's
-  /// distance from that joint's axis can change (the levers of the joints after it).
+  /// Per motion a -> b: the joints' travel and, per group (and the carried object) and joint,
+  /// how fast a point's distance from that joint's axis can change (the levers of the joints
+  /// after it).
   void startSweeps(ArmId arm, const JointVector& a,
                    const JointVector& b, bool carrying, double carried_extra) {
     ArmData& d = arms[arm];
@@ -693,11 +695,11 @@ struct CollisionWorld::Impl {
     growth(d.carried_lever, d.carried_growth.data());
   }
 
-  /// The sweeps (ArmData::sweep and the rest) of a step of at most `span` from the posed
-  /// configuration. A body point at distance r from joint j's axis moves r |dq_j| per unit of
-  /// the motion through that joint, and r grows at most by the later joints' levers: over the
-  /// step each joint's lever is min(static lever, r + growth * span / 2), r bounded by the
-  /// body's capsule (distance from a line is convex along its segment).
+  /// The sweeps (ArmData::group_sweep and the rest) of a step of at most `span` from the posed
+  /// configuration. A point at distance r from joint j's axis moves r |dq_j| per unit of the
+  /// motion through that joint, and r grows at most by the later joints' levers: over the step
+  /// each joint's lever is min(static lever, r + growth * span / 2), r bounded by the group's
+  /// sphere (the carried object's capsule: distance from a line is convex along its segment).
   void stepSweeps(const robot::ArmModel& model, ArmId arm, double span) {
     ArmData& d = arms[arm];
     const std::size_t dof = d.travel.size(), stride = dof + 1;
@@ -738,8 +740,6 @@ struct CollisionWorld::Impl {
       d.group_sweep[g] = levers(c, c, group.radius, group.joint, group.lever.data(),
                                 d.growth.data() + g * dof, d.suffix.data() + g * stride);
     }
-    for (std::size_t i = 0; i < d.bodies.size(); ++i)
-      d.sweep[i] = d.group_sweep[static_cast<std::size_t>(d.group_of[i])];
     d.carried_sweep = d.carrying && d.carried
                           ? levers(d.carried->a, d.carried->b, d.carried->bound.radius,
                                    d.tip_joint, d.carried_lever.data(), d.carried_growth.data(),
@@ -923,7 +923,6 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       if (it == d.self_groups.end()) it = d.self_groups.insert(d.self_groups.end(), {i, g, {}});
       it->js.push_back(j);
     }
-    d.sweep.assign(d.bodies.size(), 0.0);
     d.reach.assign(d.bodies.size() + 1, {});
     d.reach_at.assign(d.bodies.size() + 1, 0);
     d.carried_rel.assign(d.bodies.size(), 0.0);

@@ -20,6 +20,19 @@ using testing::translation;
 using testing::twoJointArm;
 
 JointVector q1(double a) { return JointVector::Constant(1, a); }
+
+/// A random motion a -> b of a 6-joint arm: a within `spread` of `home` per joint, b within
+/// `reach` of a (the draws alternate a_j, b_j joint by joint).
+void randomMotion(std::mt19937_64& rng, const JointVector& home, double spread, double reach,
+                  JointVector& a, JointVector& b) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  a = home;
+  b = home;
+  for (int j = 0; j < 6; ++j) {
+    a[j] += spread * u(rng);
+    b[j] = a[j] + reach * u(rng);
+  }
+}
 JointVector q2(double a, double b) { return (JointVector(2) << a, b).finished(); }
 
 // Arm 0: one joint at (0, 0, 0.5); its capsule (r 0.05) spans x in [0.1, 0.5] at y = 0,
@@ -412,17 +425,12 @@ TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
   CollisionWorld world(robot, scene), dense(robot, scene), loose(robot, scene, inflated);
   CollisionWorld ignoring(robot, scene), reference(robot, scene);
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Attachment held{0, translation(0.0, 0.0, 0.08)};
   int hits = 0, fixed = 0, compared = 0;
   for (int i = 0; i < 200; ++i) {
     const ArmId arm = i % 2;
-    const JointVector mid = robot.arms[arm].home;
-    JointVector a = mid, b = mid;
-    for (int j = 0; j < 6; ++j) {
-      a[j] += 1.2 * u(rng);
-      b[j] = a[j] + 0.5 * u(rng);
-    }
+    JointVector a, b;
+    randomMotion(rng, robot.arms[arm].home, 1.2, 0.5, a, b);
     const Attachment* att = i % 3 == 0 ? &held : nullptr;
     const auto c = world.certifyMotion(arm, a, b, att, false);
     const auto d = dense.checkMotion(arm, a, b, 0.002, att, false);
@@ -471,16 +479,12 @@ TEST(CollisionWorld, CertifyMotionMissesNoThinPost) {
   CollisionSettings settings = testing::exactSettings();
   CollisionWorld world(robot, scene, settings), dense(robot, scene, settings);
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Attachment held{0, translation(0.0, 0.0, 0.08)};
   int found = 0;
   for (int i = 0; i < 120; ++i) {
     const ArmId arm = i % 2;
-    JointVector a = robot.arms[arm].home, b = a;
-    for (int j = 0; j < 6; ++j) {
-      a[j] += 1.0 * u(rng);
-      b[j] = a[j] + 0.6 * u(rng);
-    }
+    JointVector a, b;
+    randomMotion(rng, robot.arms[arm].home, 1.0, 0.6, a, b);
     const Attachment* att = i % 3 == 0 ? &held : nullptr;
     const auto c = world.certifyMotion(arm, a, b, att, false);
     const auto d = dense.checkMotion(arm, a, b, 0.0005, att, false);
