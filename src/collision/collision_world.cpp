@@ -195,7 +195,11 @@ struct ArmData {
   std::vector<std::pair<int, int>> self_pairs;
   JointVector sample;                // checkMotion scratch
   Body* carried = nullptr;           // the attached object's body while posed (in carried_bodies)
-  std::vector<Body> carried_bodies;  // one per removable object, shrunk
+  std::vector<Body> carried_bodies;  // one per removable object, at its true size
+  /// While lifting (Attachment::lifting): the carried object shrunk by attached_tolerance, the
+  /// body checked against the exact table it stood on (in lifted_bodies); else null.
+  Body* lifted = nullptr;
+  std::vector<Body> lifted_bodies;
   ObjectId carried_id = -1;
   Aabb box;                  // of every body (and the carried object)
   std::vector<Body> parked;  // the other arm's bodies at its home (other_arm_at_home)
@@ -250,7 +254,10 @@ struct ArmData {
 
 struct CollisionWorld::Impl {
   CollisionSettings settings;
-  std::array<ArmData, kNumArms> arms;
+  /// Per arm, per hand preshape (0 open, 1 closed: while it carries something), the arm's
+  /// bodies in that preshape; `arms` points at the one posed last.
+  std::array<std::array<ArmData, 2>, kNumArms> preshapes;
+  std::array<ArmData*, kNumArms> arms{};
   std::vector<Body> cells;      // the robot's cell bodies (+ the table when the model has none)
   int table = -1;               // index into cells
   Body exact_table;             // unpadded, for carried objects
@@ -271,9 +278,15 @@ struct CollisionWorld::Impl {
     return fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, result) > 0;
   }
 
+  /// The hand is closed exactly while it carries something.
+  ArmData& select(ArmId arm, const Attachment* attached) {
+    arms[arm] = &preshapes[arm][attached ? 1 : 0];
+    return *arms[arm];
+  }
+
   void pose(const robot::ArmModel& model, ArmId arm, const JointVector& q,
             const Attachment* attached) {
-    ArmData& d = arms[arm];
+    ArmData& d = select(arm, attached);
     DUET_THROW_UNLESS(q.size() == model.dof(), "collision world: arm " + model.name +
                                                    ": expected " + std::to_string(model.dof()) +
                                                    " joint values, got " +
@@ -288,6 +301,7 @@ struct CollisionWorld::Impl {
     }
     for (const auto& g : d.groups) d.box.extend(g.box);
     d.carried = nullptr;
+    d.lifted = nullptr;
     d.carried_id = -1;
     if (attached) {
       DUET_THROW_UNLESS(
@@ -300,13 +314,17 @@ struct CollisionWorld::Impl {
           (d.tip_joint < 0 ? d.base_pose : d.joint_frames[d.tip_joint]) * d.joint_T_tcp;
       d.carried->place(world_T_tcp * attached->tcp_T_object);
       d.box.extend(d.carried->box);
+      if (attached->lifting) {
+        d.lifted = &d.lifted_bodies[attached->object];
+        d.lifted->place(world_T_tcp * attached->tcp_T_object);
+      }
     }
   }
 
   /// First fixed collision of the posed arm; `what` gets its description when given.
   /// With `bodies` false only the carried object's fixed collisions (checkCarriedMotion).
   bool fixedCollision(ArmId arm, std::string* what, bool bodies = true) {
-    ArmData& d = arms[arm];
+    ArmData& d = *arms[arm];
     const int n_cells = static_cast<int>(cells.size());
     const auto describe = [&](const std::string& text) {
       if (what) *what = text;
@@ -361,7 +379,7 @@ struct CollisionWorld::Impl {
     if (d.carried) {
       const Body& c = *d.carried;
       for (int k = 0; k < n_cells; ++k)
-        if (collide(c, k == table ? exact_table : cells[k]))
+        if (k == table && d.lifted ? collide(*d.lifted, exact_table) : collide(c, cells[k]))
           return describe("carried object vs " + cellName(k));
       for (const Body& f : fixed)
         if (collide(c, f)) return describe("carried object vs fixed object '" + f.name + "'");
@@ -374,7 +392,7 @@ struct CollisionWorld::Impl {
 
   /// With `bodies` false only what the carried object hits.
   void removableHits(ArmId arm, ObjectSet& hits, bool bodies = true) {
-    ArmData& d = arms[arm];
+    ArmData& d = *arms[arm];
     for (int o = 0; o < static_cast<int>(removable.size()); ++o) {
       if (o == d.carried_id || hits.test(o)) continue;
       const Body& obj = removable[o];
@@ -572,7 +590,7 @@ struct CollisionWorld::Impl {
   /// once it is set); returns how far (in motion parameter, at most `limit`) the motion can
   /// advance before anything not yet reported could be touched.
   double advance(ArmId arm, CheckResult& out, double limit) {
-    ArmData& d = arms[arm];
+    ArmData& d = *arms[arm];
     double step = limit;
     const double d_max = d.max_sweep;
     d.limiter = {nullptr, nullptr};
@@ -601,9 +619,10 @@ struct CollisionWorld::Impl {
     };
     const int carried_index = static_cast<int>(d.bodies.size());
     const Approach carried_approach{d.carried_growth.data(), 0, d.tip_joint, -1, carried_index};
-    // A static obstacle against every body (and the carried object); true on contact.
-    const auto obstacle = [&](const Body& y, const Body* for_carried, const char* excluded,
-                              int n_cells) {
+    const Approach lifted_approach{d.carried_growth.data(), 0, d.tip_joint, -1, carried_index + 1};
+    // A static obstacle against every body (and the carried object); true on contact. The
+    // table (`is_table`) meets a lifted object as the exact table against the shrunk object.
+    const auto obstacle = [&](const Body& y, bool is_table, const char* excluded, int n_cells) {
       const double margin2 = settings.certify_margin * settings.certify_margin;
       // Far from it: g > margin and g >= step * sweep, compared squared.
       const auto far = [&](double g2, double sweep) {
@@ -619,22 +638,22 @@ struct CollisionWorld::Impl {
                    bodyApproach(static_cast<std::size_t>(i), 0, -1)))
             return true;
       }
-      return d.carried &&
-             pair(*d.carried, for_carried ? *for_carried : y, d.carried_sweep, carried_approach);
+      if (!d.carried) return false;
+      return is_table && d.lifted ? pair(*d.lifted, exact_table, d.carried_sweep, lifted_approach)
+                                  : pair(*d.carried, y, d.carried_sweep, carried_approach);
     };
     if (!out.fixed_collision) {
       const int n_cells = static_cast<int>(cells.size());
       bool fixed = false;
       for (int c = 0; c < n_cells && !fixed; ++c)
-        fixed = obstacle(cells[c], c == table ? &exact_table : nullptr,
-                         d.cell_excluded.data() + c, n_cells);
+        fixed = obstacle(cells[c], c == table, d.cell_excluded.data() + c, n_cells);
       for (std::size_t f = 0; f < this->fixed.size() && !fixed; ++f)
-        fixed = obstacle(this->fixed[f], nullptr, nullptr, 0);
+        fixed = obstacle(this->fixed[f], false, nullptr, 0);
       // The parked arm as a whole first: it is rarely near.
       const double parked_gap = d.parked.empty() ? 1e300 : detail::aabbGap(d.box, d.parked_box);
       if (parked_gap <= settings.certify_margin || parked_gap < step * d_max)
         for (std::size_t p = 0; p < d.parked.size() && !fixed; ++p)
-          fixed = obstacle(d.parked[p], nullptr, nullptr, 0);
+          fixed = obstacle(d.parked[p], false, nullptr, 0);
       // Self pairs: the distal body approaches the proximal one through the joints between;
       // a first joint the proximal body lies on the axis of turns it into itself.
       const auto after = [&](std::size_t j) {
@@ -661,7 +680,7 @@ struct CollisionWorld::Impl {
     }
     for (int o = 0; o < static_cast<int>(removable.size()); ++o) {
       if (o == d.carried_id || out.hits.test(o)) continue;
-      if (obstacle(removable[o], nullptr, nullptr, 0)) out.hits.set(o);
+      if (obstacle(removable[o], false, nullptr, 0)) out.hits.set(o);
     }
     d.last_limiter = d.limiter;
     return step;
@@ -672,7 +691,7 @@ struct CollisionWorld::Impl {
   /// after it).
   void startSweeps(ArmId arm, const JointVector& a,
                    const JointVector& b, bool carrying, double carried_extra) {
-    ArmData& d = arms[arm];
+    ArmData& d = *arms[arm];
     const auto dof = static_cast<std::size_t>(a.size());
     d.travel.resize(dof);
     for (std::size_t j = 0; j < dof; ++j)
@@ -701,7 +720,7 @@ struct CollisionWorld::Impl {
   /// each joint's lever is min(static lever, r + growth * span / 2), r bounded by the group's
   /// sphere (the carried object's capsule: distance from a line is convex along its segment).
   void stepSweeps(const robot::ArmModel& model, ArmId arm, double span) {
-    ArmData& d = arms[arm];
+    ArmData& d = *arms[arm];
     const std::size_t dof = d.travel.size(), stride = dof + 1;
     ++d.steps;
     auto& org = d.axis_org;
@@ -762,8 +781,8 @@ struct CollisionWorld::Impl {
   }
 
   bool armsTouch() {
-    ArmData& p = arms[0];
-    ArmData& r = arms[1];
+    ArmData& p = *arms[0];
+    ArmData& r = *arms[1];
     const bool bp = settings.broad_phase;
     if (bp && !p.box.overlaps(r.box)) return false;
     const auto bodyVsArm = [&](const Body& x, ArmData& other) {
@@ -834,7 +853,28 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
   const int n_cells = static_cast<int>(m.cells.size());
   for (int a = 0; a < kNumArms; ++a) {
     const robot::ArmModel& model = robot.arms[a];
-    ArmData& d = m.arms[a];
+    for (const auto& j : model.joints)  // the step bounds take distances from unit axes
+      DUET_THROW_UNLESS(std::abs(j.axis.norm() - 1.0) < 1e-9,
+                        "collision world: arm " + model.name + ": joint '" + j.name +
+                            "' has an axis of length " + std::to_string(j.axis.norm()) +
+                            ", expected a unit vector");
+    for (const auto& b : model.bodies)
+      DUET_THROW_UNLESS(b.link >= 0 && b.link < static_cast<int>(model.links.size()),
+                        "collision world: body '" + b.name + "' of arm " + model.name +
+                            " names no link of the arm");
+    m.arms[a] = &m.preshapes[a][0];
+  for (int h = 0; h < 2; ++h) {
+    ArmData& d = m.preshapes[a][h];
+    // The model's bodies in this preshape, and the model's body index -> d.bodies index.
+    const robot::HandPreshape absent = h == 0 ? robot::HandPreshape::Closed
+                                              : robot::HandPreshape::Open;
+    std::vector<const robot::CollisionBody*> kept;
+    std::vector<int> index_of(model.bodies.size(), -1);
+    for (std::size_t i = 0; i < model.bodies.size(); ++i)
+      if (model.bodies[i].preshape != absent) {
+        index_of[i] = static_cast<int>(kept.size());
+        kept.push_back(&model.bodies[i]);
+      }
     d.joint_frames.assign(static_cast<std::size_t>(model.dof()), Pose::Identity());
     d.base_pose = model.base_pose;
     if (model.tip >= 0) {
@@ -843,16 +883,9 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       d.joint_T_tcp = tip.offset * model.tip_to_tcp;
     }
     d.sample = JointVector::Zero(model.dof());
-    for (const auto& j : model.joints)  // the step bounds take distances from unit axes
-      DUET_THROW_UNLESS(std::abs(j.axis.norm() - 1.0) < 1e-9,
-                        "collision world: arm " + model.name + ": joint '" + j.name +
-                            "' has an axis of length " + std::to_string(j.axis.norm()) +
-                            ", expected a unit vector");
-    const int n_bodies = static_cast<int>(model.bodies.size());
-    for (const auto& b : model.bodies) {
-      DUET_THROW_UNLESS(b.link >= 0 && b.link < static_cast<int>(model.links.size()),
-                        "collision world: body '" + b.name + "' of arm " + model.name +
-                            " names no link of the arm");
+    const int n_bodies = static_cast<int>(kept.size());
+    for (const robot::CollisionBody* bp : kept) {
+      const auto& b = *bp;
       // Placed on its link's joint frame directly: no link poses per check.
       const auto& link = model.links[static_cast<std::size_t>(b.link)];
       d.bodies.push_back(makeBody(b.name, b.shape, 0.0, link.joint, link.offset * b.origin));
@@ -861,19 +894,25 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       d.holds.push_back(model.dof() > 0 && joint == model.dof() - 1);
     }
     d.cell_excluded.assign(static_cast<std::size_t>(n_bodies) * n_cells, 0);
+    const auto in_model = [&](int i) {
+      return i >= 0 && i < static_cast<int>(model.bodies.size());
+    };
     for (const auto& [body, cell] : model.cell_exclusions) {
-      DUET_THROW_UNLESS(body >= 0 && body < n_bodies && cell >= 0 && cell < n_cells,
+      DUET_THROW_UNLESS(in_model(body) && cell >= 0 && cell < n_cells,
                         "collision world: arm " + model.name + ": cell exclusion out of range");
-      d.cell_excluded[body * n_cells + cell] = 1;
+      if (index_of[body] >= 0) d.cell_excluded[index_of[body] * n_cells + cell] = 1;
     }
     for (const auto& [i, j] : model.self_pairs) {
-      DUET_THROW_UNLESS(i >= 0 && i < n_bodies && j >= 0 && j < n_bodies,
+      DUET_THROW_UNLESS(in_model(i) && in_model(j),
                         "collision world: arm " + model.name + ": self pair out of range");
-      d.self_pairs.emplace_back(i, j);
+      if (index_of[i] >= 0 && index_of[j] >= 0) d.self_pairs.emplace_back(index_of[i], index_of[j]);
     }
-    for (const auto& o : scene.objects)
-      d.carried_bodies.push_back(makeBody(o.id, o.shape, settings.attached_tolerance, -1, o.pose));
-    for (const auto& b : model.bodies) {
+    for (const auto& o : scene.objects) {
+      d.carried_bodies.push_back(makeBody(o.id, o.shape, 0.0, -1, o.pose));
+      d.lifted_bodies.push_back(makeBody(o.id, o.shape, settings.attached_tolerance, -1, o.pose));
+    }
+    for (const robot::CollisionBody* bp : kept) {
+      const auto& b = *bp;
       d.lever.push_back(bodyLever(model, b));
       d.body_joint.push_back(model.links[static_cast<std::size_t>(b.link)].joint);
     }
@@ -923,10 +962,11 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       if (it == d.self_groups.end()) it = d.self_groups.insert(d.self_groups.end(), {i, g, {}});
       it->js.push_back(j);
     }
-    d.reach.assign(d.bodies.size() + 1, {});
-    d.reach_at.assign(d.bodies.size() + 1, 0);
+    d.reach.assign(d.bodies.size() + 2, {});
+    d.reach_at.assign(d.bodies.size() + 2, 0);
     d.carried_rel.assign(d.bodies.size(), 0.0);
     d.self_sweep.assign(d.self_pairs.size(), 0.0);
+  }
   }
   if (settings.other_arm_at_home) {
     for (int a = 0; a < kNumArms; ++a) {
@@ -934,11 +974,12 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       if (other.home.size() != other.dof()) continue;
       std::vector<Pose> poses(other.links.size(), Pose::Identity());
       robot::forwardKinematics(other, other.home.data(), poses.data());
-      ArmData& d = m.arms[a];
-      for (const auto& b : other.bodies) {
-        d.parked.push_back(makeBody(b.name, b.shape, pad, -1, poses[b.link] * b.origin));
-        d.parked_box.extend(d.parked.back().box);
-      }
+      for (ArmData& d : m.preshapes[a])
+        for (const auto& b : other.bodies) {
+          if (b.preshape == robot::HandPreshape::Closed) continue;  // open, at rest
+          d.parked.push_back(makeBody(b.name, b.shape, pad, -1, poses[b.link] * b.origin));
+          d.parked_box.extend(d.parked.back().box);
+        }
     }
   }
 }
@@ -988,7 +1029,7 @@ CheckResult CollisionWorld::certifyMotion(ArmId arm, const JointVector& a, const
   DUET_THROW_UNLESS(a.size() == model.dof(), "collision world: arm " + model.name + ": expected " +
                                                  std::to_string(model.dof()) +
                                                  " joint values, got " + std::to_string(a.size()));
-  ArmData& d = impl_->arms[arm];
+  ArmData& d = impl_->select(arm, attached);
   double carried_extra = 0.0;
   if (attached && attached->object >= 0 &&
       attached->object < static_cast<int>(impl_->removable.size()))
@@ -1034,7 +1075,7 @@ CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const 
   DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
   const int segments = a.size() == 0 ? 0 : static_cast<int>(std::ceil(std::max(0.0, steps - 1e-9)));
   CheckResult out;
-  JointVector& s = impl_->arms[arm].sample;
+  JointVector& s = impl_->select(arm, attached).sample;
   for (int i = 0; i <= segments; ++i) {
     const double t = segments == 0 ? 0.0 : static_cast<double>(i) / segments;
     s.noalias() = a + t * (b - a);
@@ -1050,6 +1091,7 @@ CheckResult CollisionWorld::sampleMotion(ArmId arm, const JointVector& a, const 
 
 struct ArmSnapshot::Data {
   ArmId arm = 0;
+  bool closed = false;  // the hand's preshape
   std::vector<Body::Placement> bodies;
   std::vector<Aabb> groups;
   Aabb box;
@@ -1065,11 +1107,12 @@ ArmSnapshot& ArmSnapshot::operator=(ArmSnapshot&&) noexcept = default;
 ArmSnapshot CollisionWorld::snapshot(ArmId arm, const JointVector& q, const Attachment* attached) {
   DUET_THROW_UNLESS(arm >= 0 && arm < kNumArms, "collision world: no arm " + std::to_string(arm));
   impl_->pose(robot_.arms[arm], arm, q, attached);
-  const ArmData& d = impl_->arms[arm];
+  const ArmData& d = *impl_->arms[arm];
   ArmSnapshot out;
   out.data_ = std::make_unique<ArmSnapshot::Data>();
   ArmSnapshot::Data& s = *out.data_;
   s.arm = arm;
+  s.closed = attached != nullptr;
   s.bodies.reserve(d.bodies.size());
   for (const Body& b : d.bodies) s.bodies.push_back(b.placement());
   s.groups.reserve(d.groups.size());
@@ -1089,12 +1132,14 @@ bool CollisionWorld::armsCollide(const ArmSnapshot& first, const ArmSnapshot& se
   if (impl_->settings.broad_phase && !first.data_->box.overlaps(second.data_->box)) return false;
   for (int a = 0; a < kNumArms; ++a) {
     const ArmSnapshot::Data& s = *snaps[a]->data_;
-    ArmData& d = impl_->arms[a];
+    ArmData& d = impl_->preshapes[a][s.closed ? 1 : 0];
+    impl_->arms[a] = &d;
     for (std::size_t i = 0; i < d.bodies.size(); ++i) d.bodies[i].restore(s.bodies[i]);
     for (std::size_t g = 0; g < d.groups.size(); ++g) d.groups[g].box = s.groups[g];
     d.box = s.box;
     d.carried_id = s.carried;
     d.carried = s.carried >= 0 ? &d.carried_bodies[static_cast<std::size_t>(s.carried)] : nullptr;
+    d.lifted = nullptr;  // armsTouch does not look at the table
     if (d.carried) d.carried->restore(s.carried_at);
   }
   return impl_->armsTouch();

@@ -124,7 +124,7 @@ std::string lineDeviation(const robot::ArmModel& arm, const JointVector& a, cons
   return {};
 }
 
-enum Stage { kNoIk, kLimits, kFixed, kTable, kPregrasp, kLift, kReachable };
+enum Stage { kNoIk, kLimits, kFixed, kTable, kOpenHand, kPregrasp, kLift, kReachable };
 
 const char* stageReason(int stage) {
   switch (stage) {
@@ -136,6 +136,8 @@ const char* stageReason(int stage) {
       return "hand hits the table";
     case kFixed:
       return "fixed collision";
+    case kOpenHand:
+      return "open hand hits the object";
     case kPregrasp:
       return "pre-grasp unreachable";
     case kLift:
@@ -202,7 +204,7 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
       fail(any ? kLimits : kNoIk,
            any ? "every IK solution is outside the joint limits" : "the pose is out of reach");
     }
-    const collision::Attachment carried{object, frames[g].inverse()};
+    const collision::Attachment lifted{object, frames[g].inverse(), true};
     Pose pre_pose = world_T_tcp * Eigen::Translation3d(-settings.pregrasp_distance, 0, 0);
     const double lift_height =
         settings.robot_lift_height ? world.robot().lift_height : settings.lift_height;
@@ -211,9 +213,15 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
       // Of the 2 pi-equivalent values of each joint, the one nearest home (planners start there).
       const JointVector q =
           model.home.size() == model.dof() ? nearestTo(model, ik, model.home) : ik;
-      if (world.checkState(arm, q).fixed_collision) {
+      const collision::CheckResult open = world.checkState(arm, q);
+      if (open.fixed_collision) {
         const std::string hit = world.describeFixedCollision(arm, q);
         fail(hit.find("table") != std::string::npos ? kTable : kFixed, hit);
+        continue;
+      }
+      // The hand arrives open and must clear the object until it closes on it.
+      if (open.hits.test(static_cast<std::size_t>(object))) {
+        fail(kOpenHand, "the open hand at the grasp pose touches the object (too wide?)");
         continue;
       }
       std::string why;
@@ -222,8 +230,13 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
         fail(kPregrasp, why);
         continue;
       }
-      if (world.checkMotion(arm, *pre, q, settings.motion_resolution).fixed_collision) {
+      const collision::CheckResult approach = world.checkMotion(arm, *pre, q, settings.motion_resolution);
+      if (approach.fixed_collision) {
         fail(kPregrasp, "the approach pregrasp->grasp has a fixed collision");
+        continue;
+      }
+      if (approach.hits.test(static_cast<std::size_t>(object))) {
+        fail(kPregrasp, "the open hand touches the object on the approach pregrasp->grasp");
         continue;
       }
       const auto lift = lift_height == 0.0
@@ -233,7 +246,7 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
         fail(kLift, why);
         continue;
       }
-      if (world.checkMotion(arm, q, *lift, settings.motion_resolution, &carried).fixed_collision) {
+      if (world.checkMotion(arm, q, *lift, settings.motion_resolution, &lifted).fixed_collision) {
         fail(kLift, "the lift has a fixed collision");
         continue;
       }

@@ -5,6 +5,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -223,7 +224,8 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
   if (!node.IsMap()) fail(reader.file, node, where, "expected a map, got " + describe(node));
   reader.allowOnly(node, where,
                    {"base_link", "tip_link", "tcp_link", "home", "drop", "ur_kinematics",
-                    "max_acceleration", "self_collision_exclusions", "cell_exclusions"});
+                    "max_acceleration", "self_collision_exclusions", "cell_exclusions",
+                    "hand_preshapes"});
   ArmModel arm;
   arm.name = arm_name;
   const YAML::Node base_node = reader.required(node, where, "base_link");
@@ -293,12 +295,17 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
              std::to_string(arm.dof()) + " revolute joints");
 
   // Links: the base, then everything below it (depth first), each with its governing joint.
-  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{base, -1}};
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    int parent_joint, parent;
+  };
+  std::vector<Pending> stack = {{base, -1, -1}};
   while (!stack.empty()) {
-    const auto [link, parent_joint] = stack.back();
+    const auto [link, parent_joint, parent] = stack.back();
     stack.pop_back();
     robot::ArmLink l;
     l.name = link->name;
+    l.parent = parent;
     const auto found = joint_of_child.find(link->name);
     l.joint = found != joint_of_child.end() ? found->second : parent_joint;
     const Pose joint_frame =
@@ -309,7 +316,7 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
     arm.links.push_back(l);
     for (const auto& body : tree.bodies(*link, index)) arm.bodies.push_back(body);
     for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it)
-      stack.emplace_back(*it, l.joint);
+      stack.push_back({*it, l.joint, index});
   }
   arm.tip = arm.linkIndex(arm.tip_link);
   const int tcp = arm.linkIndex(arm.tcp_link);
@@ -318,6 +325,33 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
     fail(reader.file, node["tcp_link"] ? node["tcp_link"] : node, where + ".tcp_link",
          "link '" + arm.tcp_link + "' is not rigidly attached to tip link '" + arm.tip_link + "'");
   arm.tip_to_tcp = tree.world_pose.at(arm.tip_link).inverse() * tree.world_pose.at(arm.tcp_link);
+
+  // Hand preshapes: the bodies of one link exist only while the hand is open, another's only
+  // while it is closed. Both links must move with the hand.
+  if (const YAML::Node pre = node["hand_preshapes"]) {
+    const std::string key = where + ".hand_preshapes";
+    if (!pre.IsMap()) fail(reader.file, pre, key, "expected {open: LINK, closed: LINK}, got " +
+                                                      describe(pre));
+    reader.allowOnly(pre, key, {"open", "closed"});
+    const int tip_joint = arm.links[static_cast<std::size_t>(arm.tip)].joint;
+    std::array<int, 2> links{};
+    const std::array<const char*, 2> names{"open", "closed"};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const YAML::Node n = reader.required(pre, key, names[k]);
+      const std::string link = reader.string(n, key + "." + names[k]);
+      links[k] = arm.linkIndex(link);
+      if (links[k] < 0 || arm.links[static_cast<std::size_t>(links[k])].joint != tip_joint)
+        fail(reader.file, n, key + "." + names[k],
+             "link '" + link + "' is not a link of arm " + arm_name +
+                 " rigidly attached to tip link '" + arm.tip_link + "'");
+    }
+    if (links[0] == links[1])
+      fail(reader.file, pre, key, "open and closed name the same link");
+    for (auto& body : arm.bodies) {
+      if (body.link == links[0]) body.preshape = robot::HandPreshape::Open;
+      if (body.link == links[1]) body.preshape = robot::HandPreshape::Closed;
+    }
+  }
 
   // Home and drop.
   auto configuration = [&](const char* key) {
@@ -351,16 +385,21 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
                "link '" + name + "' is not a link of arm " + arm_name);
       excluded.insert({a, b});
       excluded.insert({b, a});
+      arm.self_collision_exclusions.emplace_back(a, b);
     }
   }
   for (int a = 0; a < static_cast<int>(arm.bodies.size()); ++a) {
     for (int b = a + 1; b < static_cast<int>(arm.bodies.size()); ++b) {
-      const auto& la =
-          arm.links[static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(a)].link)];
-      const auto& lb =
-          arm.links[static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(b)].link)];
-      if (std::abs(la.joint - lb.joint) <= 1) continue;
+      const auto& ba = arm.bodies[static_cast<std::size_t>(a)];
+      const auto& bb = arm.bodies[static_cast<std::size_t>(b)];
+      const auto& la = arm.links[static_cast<std::size_t>(ba.link)];
+      const auto& lb = arm.links[static_cast<std::size_t>(bb.link)];
+      if (la.joint == lb.joint) continue;                             // rigidly joined
+      if (la.parent == bb.link || lb.parent == ba.link) continue;  // parent and child
       if (excluded.count({la.name, lb.name})) continue;
+      if (ba.preshape != bb.preshape && ba.preshape != robot::HandPreshape::Any &&
+          bb.preshape != robot::HandPreshape::Any)
+        continue;  // never there together
       arm.self_pairs.emplace_back(a, b);
     }
   }

@@ -40,6 +40,8 @@ std::vector<Candidate> prepareCandidates(PlanningWorld& world, ArmId arm, Object
     shiftTowards(home, lo, hi, {&c.grasp.pregrasp, &c.grasp.grasp, &c.grasp.lift});
     c.attachment.object = object;
     c.attachment.tcp_T_object = g.object_T_tcp.inverse();
+    c.lifting = c.attachment;
+    c.lifting.lifting = true;
     out.push_back(std::move(c));
   }
   return out;
@@ -49,6 +51,12 @@ ObjectSet keepMask(ObjectId object, const ObjectSet& gone) {
   ObjectSet keep = ~gone;
   if (object >= 0) keep.reset(static_cast<std::size_t>(object));
   return keep;
+}
+
+ObjectSet ownObject(ObjectId object) {
+  ObjectSet own;
+  if (object >= 0) own.set(static_cast<std::size_t>(object));
+  return own;
 }
 
 void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,

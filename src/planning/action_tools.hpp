@@ -14,10 +14,11 @@ namespace duet::planning::detail {
 inline double distance(const JointVector& a, const JointVector& b) { return (a - b).norm(); }
 
 /// A grasp candidate ready for planning: its configurations shifted by multiples of 2 pi
-/// towards home (same poses) where the limits allow, and the attachment it implies.
+/// towards home (same poses) where the limits allow, and the attachment it implies (carried;
+/// `lifting` the same for the lift from where the object stood).
 struct Candidate {
   grasp::GraspCandidate grasp;
-  collision::Attachment attachment;
+  collision::Attachment attachment, lifting;
 };
 
 /// The candidates of `object` for `arm`, normalised (see Candidate).
@@ -25,6 +26,10 @@ std::vector<Candidate> prepareCandidates(PlanningWorld& world, ArmId arm, Object
 
 /// The objects that may appear in a blocking set: all but `object` and `gone`.
 ObjectSet keepMask(ObjectId object, const ObjectSet& gone);
+
+/// The set holding `object` alone: before the hand closes on it, the action's own object is an
+/// obstacle (design.md), so a motion to the grasp that touches it is invalid.
+ObjectSet ownObject(ObjectId object);
 
 /// Deterministic greedy shortcutting of the polyline `points` (carrying `attached` or not):
 /// from each waypoint, the farthest later waypoint reachable by a straight motion with no fixed

@@ -349,22 +349,32 @@ struct McrPlanner::Impl {
     int plain_goal = 0;
     const LayerCosts* costs = nullptr;  // null: plain search, straight-line heuristic
     const JointVector* home = nullptr;
+    /// The query's object: an obstacle until the hand closes on it, so edges before the grasp
+    /// (layer A, to the pre-grasp, the approach) whose labels hold it are invalid here.
+    ObjectSet own;
+
+    bool touchesOwn(const ObjectSet& label) const { return (label & own).any(); }
 
     template <class F>
     void forEachEdge(std::uint64_t u, F&& f) {
       const std::uint64_t type = typeOf(u);
       const int c = candOf(u), v = vertOf(u);
       if (type == kA || type == kC) {
+        // Layer A's tokens say so (c = 1): its edges must miss the object.
+        const std::uint64_t before = type == kA ? 1 : 0;
         roadmapEdges(v, [&](int e, int other, const ObjectSet* label) {
+          if (before && label && touchesOwn(*label)) return;
           f(pack(type, 0, static_cast<std::uint64_t>(other)),
-            rm.edges[static_cast<std::size_t>(e)].len, pack(kRm, 0, static_cast<std::uint64_t>(e)),
-            label, nullptr);
+            rm.edges[static_cast<std::size_t>(e)].len,
+            pack(kRm, before, static_cast<std::uint64_t>(e)), label, nullptr);
         });
         if (type == kA && oc) {
           for (const auto& [cand, i] : oc->pre_at_vertex[static_cast<std::size_t>(v)]) {
-            const Conn& conn =
-                oc->cands[static_cast<std::size_t>(cand)].pre_conns[static_cast<std::size_t>(i)];
-            if (conn.state == kInvalid) continue;
+            const CandCache& cc = oc->cands[static_cast<std::size_t>(cand)];
+            const Conn& conn = cc.pre_conns[static_cast<std::size_t>(i)];
+            if (conn.state == kInvalid || touchesOwn(cc.pregrasp_hits) ||
+                (conn.state == kValid && touchesOwn(conn.label)))
+              continue;
             f(pack(kPre, static_cast<std::uint64_t>(cand), 0), conn.len,
               pack(kPreConn, static_cast<std::uint64_t>(cand), static_cast<std::uint64_t>(i)),
               conn.state == kValid ? &conn.label : nullptr,
@@ -377,7 +387,8 @@ struct McrPlanner::Impl {
       const auto uc = static_cast<std::uint64_t>(c);
       switch (type) {
         case kPre:
-          if (cc.approach_state != kInvalid)
+          if (cc.approach_state != kInvalid &&
+              !(cc.approach_state == kValid && touchesOwn(cc.approach_label)))
             f(pack(kGr, uc, 0), cc.approach_len, pack(kApproach, uc, 0),
               cc.approach_state == kValid ? &cc.approach_label : nullptr, &cc.pregrasp_hits);
           return;
@@ -448,7 +459,7 @@ struct McrPlanner::Impl {
         Edge& e = rm.edges[static_cast<std::size_t>(i)];
         if (e.state == kUnknown) impl.evaluateRoadmapEdge(arm, rm, e);
         label = e.label;
-        return e.state == kValid;
+        return e.state == kValid && !(c == 1 && touchesOwn(label));
       }
       CandCache& cc = oc->cands[static_cast<std::size_t>(c)];
       const auto& g = cc.cand.grasp;
@@ -458,14 +469,16 @@ struct McrPlanner::Impl {
           Conn& conn = cc.pre_conns[static_cast<std::size_t>(i)];
           return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp, res,
                                      nullptr, true),
-                       conn.state, conn.label);
+                       conn.state, conn.label) &&
+                 !touchesOwn(label);
         }
         case kApproach:
           return apply(w.checkMotion(arm, g.pregrasp, g.grasp, res, nullptr, true),
-                       cc.approach_state, cc.approach_label);
+                       cc.approach_state, cc.approach_label) &&
+                 !touchesOwn(label);
         case kLiftEdge:
-          return apply(w.checkMotion(arm, g.grasp, g.lift, res, att, true), cc.lift_state,
-                       cc.lift_label);
+          return apply(w.checkMotion(arm, g.grasp, g.lift, res, &cc.cand.lifting, true),
+                       cc.lift_state, cc.lift_label);
         case kLiftConn: {
           Conn& conn = cc.lift_conns[static_cast<std::size_t>(i)];
           return apply(
@@ -605,7 +618,7 @@ struct McrPlanner::Impl {
 
   void ensureDropHome(ArmId arm, Roadmap& rm) {
     if (rm.dh_known) return;
-    Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, nullptr, &rm.q[0]};
+    Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, nullptr, &rm.q[0], {}};
     const auto r = searchers[static_cast<std::size_t>(arm)].search(g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode,
                                    settings.max_labels);
     rm.dh_known = true;
@@ -728,8 +741,9 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     return finish(result);
   }
   const ObjectSet keep = detail::keepMask(q.object, q.gone);
-  ObjectSet self;
-  self.set(static_cast<std::size_t>(q.object));
+  // Before the grasp the object is an obstacle: there labels keep it, and a path touching it
+  // is invalid.
+  const ObjectSet self = detail::ownObject(q.object), keep_before = keep | self;
   std::uint64_t& cert_checks = result.stats.certification_checks;
   int densified = 0;
 
@@ -747,7 +761,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     for (;;) {
       if (q.kind == ActionKind::Remove) ensureDropHome(q.arm, rm);
       layerCosts(rm, *oc, q.kind, costs);
-      Graph g{*this, q.arm, rm, oc, q.kind, 0, &costs, &rm.q[0]};
+      Graph g{*this, q.arm, rm, oc, q.kind, 0, &costs, &rm.q[0], self};
       sr = searcher.search(g, pack(kA, 0, 0), rm.vlabel[0], ~keep, settings.mcr_mode,
                            settings.max_labels, q.avoid);
       ++result.stats.paths_computed;
@@ -797,7 +811,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
                      false};
               break;
             case kLiftEdge:
-              ref = {&cc.lift_label, &cc.lift_state, &cc.lift_certified, att, false};
+              ref = {&cc.lift_label, &cc.lift_state, &cc.lift_certified, &cc.cand.lifting, false};
               break;
             case kLiftConn: {
               Conn& c = cc.lift_conns[static_cast<std::size_t>(ti)];
@@ -851,14 +865,16 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     // search counted, re-runs the search on the corrected labels; in the last round a larger
     // cover is accepted.
     const bool last_round = cround + 1 >= kCertifyRounds;
-    const auto keepSegment = [&](std::size_t i, ObjectSet& label) {
+    // A segment before the grasp that touches the object is invalid for this query; the search
+    // sees the certified label and leaves it.
+    const auto keepSegment = [&](std::size_t i, ObjectSet& label, const ObjectSet& mask) {
       const SegRef& ref = refs[i];
       if (!ref.label) return false;  // cannot happen: every segment follows an evaluated edge
       if (!*ref.certified) {
-        // Roadmap edges serve every object; the rest belong to this object's cache, whose
-        // labels never count the object itself.
+        // Roadmap edges serve every object and the motions to the grasp look at this one; a
+        // carried object is never reported.
         const auto r = detail::certify(world, q.arm, pts[i], pts[i + 1], ref.attached, cert_checks,
-                                       ref.roadmap ? ObjectSet{} : self);
+                                       ObjectSet{});
         *ref.certified = true;
         *ref.label = r.hits;
         *ref.state = r.fixed_collision ? kInvalid : kValid;
@@ -867,25 +883,27 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
           rm.invalidations += *ref.state == kInvalid;
         }
       }
-      label = *ref.label & keep;
-      return *ref.state != kInvalid && (last_round || isSubset(label, sr.cover));
+      label = *ref.label & mask;
+      return *ref.state != kInvalid && (label & self & mask).none() &&
+             (last_round || isSubset(label, sr.cover));
     };
     out.clear();
     out_labels.clear();
     out.push_back(pts.front());
     bool redo = false;
-    const auto part = [&](std::size_t a, std::size_t b, const collision::Attachment* att) {
+    const auto part = [&](std::size_t a, std::size_t b, const collision::Attachment* att,
+                          const ObjectSet& mask) {
       for (std::size_t i = a; i < b && !redo;) {
         std::size_t next = i + 1;
         ObjectSet label;
         bool cut = false;
         if (settings.shortcut)
           for (std::size_t j = b; j >= i + 2 && !cut; --j)
-            if ((cut = detail::certifiedShortcut(world, q.arm, pts[i], pts[j], att, sr.cover, keep,
+            if ((cut = detail::certifiedShortcut(world, q.arm, pts[i], pts[j], att, sr.cover, mask,
                                                  settings.roadmap_resolution, cert_checks,
                                                  label)))
               next = j;
-        if (!cut && !keepSegment(i, label)) {
+        if (!cut && !keepSegment(i, label, mask)) {
           redo = true;
           return;
         }
@@ -894,16 +912,16 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
         i = next;
       }
     };
-    part(0, pre, nullptr);
-    part(pre, gr, nullptr);
+    part(0, pre, nullptr, keep_before);
+    part(pre, gr, nullptr, keep_before);
     grasp_index = out.size() - 1;
-    part(gr, lift, &cand->attachment);
+    part(gr, lift, &cand->lifting, keep);
     if (q.kind == ActionKind::Remove) {
-      part(lift, drop, &cand->attachment);
+      part(lift, drop, &cand->attachment, keep);
       release_index = out.size() - 1;
-      part(drop, pts.size() - 1, nullptr);
+      part(drop, pts.size() - 1, nullptr, keep);
     } else {
-      part(lift, pts.size() - 1, &cand->attachment);  // carried home, held there
+      part(lift, pts.size() - 1, &cand->attachment, keep);  // carried home, held there
       release_index = out.size();
     }
     if (!redo) break;

@@ -96,8 +96,10 @@ struct Validity {
   bool strict;  // removable objects (within keep) invalidate too
   double resolution;
   int dof;
+  ObjectSet forbidden;  // removable objects that invalidate always (the action's own, before it)
   bool ok(const collision::CheckResult& r) const {
-    return !r.fixed_collision && (!strict || (r.hits & keep).none());
+    return !r.fixed_collision && (r.hits & forbidden).none() &&
+           (!strict || (r.hits & keep).none());
   }
 };
 
@@ -237,8 +239,9 @@ struct RrtConnectPlanner::Impl {
   /// Plans a -> b strictly, then relaxed; labels collected at the resolution.
   std::optional<Segment> plan(ArmId arm, const JointVector& a, const JointVector& b,
                               const collision::Attachment* att, const ObjectSet& keep,
-                              std::uint64_t seed, MotionStats& stats) {
-    Validity v{&world, arm, att, keep, true, settings.resolution, world.dof(arm)};
+                              std::uint64_t seed, MotionStats& stats,
+                              const ObjectSet& forbidden = {}) {
+    Validity v{&world, arm, att, keep, true, settings.resolution, world.dof(arm), forbidden};
     auto pts = rrt(arm, a, b, v, settings.rrt_strict_iterations, mix(seed, 1), stats);
     if (!pts) {
       v.strict = false;
@@ -250,7 +253,8 @@ struct RrtConnectPlanner::Impl {
     for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
       const auto r =
           world.checkMotion(arm, s.points[i], s.points[i + 1], settings.resolution, att, true);
-      if (r.fixed_collision) return std::nullopt;  // cannot happen: motions were validated
+      if (r.fixed_collision || (r.hits & forbidden).any())
+        return std::nullopt;  // cannot happen: motions were validated
       s.labels.push_back(r.hits & keep);
     }
     return s;
@@ -288,6 +292,8 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
     return finish(result);
   }
   const ObjectSet keep = detail::keepMask(q.object, q.gone);
+  // Before the grasp the object is an obstacle: the motions there look at it and must miss it.
+  const ObjectSet own = detail::ownObject(q.object), keep_before = keep | own;
   const JointVector home = world.home(q.arm), drop = world.drop(q.arm);
   const std::uint64_t qseed = mix(mix(mix(settings.seed, static_cast<std::uint64_t>(q.arm)),
                                       static_cast<std::uint64_t>(q.object)),
@@ -307,12 +313,14 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
     const auto approach =
         world.checkMotion(q.arm, g.pregrasp, g.grasp, settings.resolution, nullptr, true);
     const auto lifting =
-        world.checkMotion(q.arm, g.grasp, g.lift, settings.resolution, &c.attachment, true);
-    if (approach.fixed_collision || lifting.fixed_collision) continue;
+        world.checkMotion(q.arm, g.grasp, g.lift, settings.resolution, &c.lifting, true);
+    if (approach.fixed_collision || (approach.hits & own).any() || lifting.fixed_collision)
+      continue;
     // A path that fails certification is planned once more with other seeds.
     for (int attempt = 0; attempt < 2; ++attempt) {
       const std::uint64_t cseed = mix(mix(qseed, ci), static_cast<std::uint64_t>(attempt));
-      auto to_pre = plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats);
+      auto to_pre =
+          plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats, own);
       if (!to_pre) break;
       // Remove: lift -> drop carrying, then drop -> home. Grasp: lift -> home carrying (the
       // target is held at home).
@@ -331,7 +339,7 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
       ObjectSet set = to_pre->set() | (approach.hits & keep) | (lifting.hits & keep) | carry->set();
       if (back_used) set |= back_used->set();
       if (settings.shortcut) {
-        detail::shortcut(world, q.arm, to_pre->points, to_pre->labels, nullptr, set, keep,
+        detail::shortcut(world, q.arm, to_pre->points, to_pre->labels, nullptr, set, keep_before,
                          settings.resolution);
         detail::shortcut(world, q.arm, carry->points, carry->labels, &c.attachment, set, keep,
                          settings.resolution);
@@ -359,13 +367,16 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
         path->release_index = path->waypoints.size();
       }
       // Certification of the final path: its blocking set is exactly what it hits.
-      const collision::Attachment* att = &c.attachment;
       bool fixed = false, back_fixed = false;
       set.reset();
       for (std::size_t i = 0; i + 1 < path->waypoints.size() && !fixed; ++i) {
+        const bool before = i < path->grasp_index;
+        const collision::Attachment* att = !path->carriedOn(i)         ? nullptr
+                                           : i == path->grasp_index ? &c.lifting
+                                                                      : &c.attachment;
         const auto r = detail::certify(world, q.arm, path->waypoints[i], path->waypoints[i + 1],
-                                       path->carriedOn(i) ? att : nullptr, cert_checks, ~keep);
-        if (r.fixed_collision) {
+                                       att, cert_checks, before ? ~keep_before : ~keep);
+        if (r.fixed_collision || (before && (r.hits & own).any())) {
           fixed = true;
           back_fixed = i >= back_from;
         }

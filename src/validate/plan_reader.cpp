@@ -91,6 +91,10 @@ class Reader {
       a.grasp_t = number(*it, key + ".grasp_t");
     if (const auto it = j.find("release_t"); it != j.end() && !it->is_null())
       a.release_t = number(*it, key + ".release_t");
+    if (const auto it = j.find("close_t"); it != j.end() && !it->is_null())
+      a.close_t = number(*it, key + ".close_t");
+    if (const auto it = j.find("open_t"); it != j.end() && !it->is_null())
+      a.open_t = number(*it, key + ".open_t");
     if (a.trajectory && !a.grasp_t) fail(key + ".grasp_t", "missing (required with a trajectory)");
     if (a.action == "remove" && a.trajectory && !a.release_t)
       fail(key + ".release_t", "missing (required for a removal with a trajectory)");

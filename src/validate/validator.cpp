@@ -1,9 +1,7 @@
-// Independent re-simulation of a plan: its own forward kinematics over the model's chains and
-// FCL directly. It uses no CollisionWorld, planner, task or execution code.
+// Independent re-simulation of a plan (the rules are in validator.hpp and docs/validation.md):
+// its own forward kinematics over the model's chains and FCL directly. It uses no
+// CollisionWorld, planner, grasp, task or execution code.
 #include "duet/validate/validator.hpp"
-
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,9 +12,12 @@
 #include <utility>
 
 #include "duet/core/error.hpp"
+#include "replay_geometry.hpp"
 
 namespace duet::validate {
 namespace {
+
+using detail::Geom;
 
 std::string fmt(double v, int digits = 3) {
   char buf[48];
@@ -25,85 +26,6 @@ std::string fmt(double v, int digits = 3) {
 }
 
 std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
-
-std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Shape& s, double shrink) {
-  constexpr double kMin = 1e-4;
-  const auto& d = s.dims;
-  switch (s.type) {
-    case ShapeType::Box:
-      return std::make_shared<fcl::Boxd>(std::max(kMin, d.x() - 2 * shrink),
-                                         std::max(kMin, d.y() - 2 * shrink),
-                                         std::max(kMin, d.z() - 2 * shrink));
-    case ShapeType::Cylinder:
-      return std::make_shared<fcl::Cylinderd>(std::max(kMin, d.x() - shrink),
-                                              std::max(kMin, d.y() - 2 * shrink));
-    case ShapeType::Capsule:
-      return std::make_shared<fcl::Capsuled>(std::max(kMin, d.x() - shrink), d.y());
-    case ShapeType::Sphere:
-      return std::make_shared<fcl::Sphered>(std::max(kMin, d.x() - shrink));
-  }
-  return nullptr;
-}
-
-/// Radius of a sphere around the shape's centre that contains it.
-double boundingRadius(const Shape& s) {
-  const auto& d = s.dims;
-  switch (s.type) {
-    case ShapeType::Box:
-      return 0.5 * d.norm();
-    case ShapeType::Cylinder:
-      return std::hypot(d.x(), 0.5 * d.y());
-    case ShapeType::Capsule:
-      return d.x() + 0.5 * d.y();
-    case ShapeType::Sphere:
-      return d.x();
-  }
-  return 0.0;
-}
-
-/// A grasp frame may lie this far (m) outside the object's bounding sphere.
-constexpr double kGraspSlack = 0.05;
-
-/// One collision shape placed in the world.
-struct Geom {
-  std::string name;
-  std::shared_ptr<fcl::CollisionGeometryd> shape;
-  std::unique_ptr<fcl::CollisionObjectd> object;
-
-  Geom(std::string n, const Shape& s, double shrink, const Pose& pose = Pose::Identity())
-      : name(std::move(n)),
-        shape(makeShape(s, shrink)),
-        object(std::make_unique<fcl::CollisionObjectd>(shape)) {
-    place(pose);
-  }
-  void place(const Pose& pose) {
-    object->setTransform(pose.rotation(), pose.translation());
-    object->computeAABB();
-  }
-};
-
-/// The validator's own forward kinematics (ArmModel's documented chain semantics): joint frame
-/// j = frame j-1 * origin_j * Rot(axis_j, q_j), frame -1 = base_pose; link = frame * offset.
-void linkPoses(const robot::ArmModel& arm, const JointVector& q, std::vector<Pose>& links) {
-  std::vector<Pose> frames(arm.joints.size());
-  Pose current = arm.base_pose;
-  for (std::size_t j = 0; j < arm.joints.size(); ++j) {
-    current = current * arm.joints[j].origin;
-    current.rotate(
-        Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], arm.joints[j].axis.normalized()));
-    frames[j] = current;
-  }
-  links.resize(arm.links.size());
-  for (std::size_t l = 0; l < arm.links.size(); ++l) {
-    const auto& link = arm.links[l];
-    links[l] = (link.joint < 0 ? arm.base_pose : frames[static_cast<std::size_t>(link.joint)]) *
-               link.offset;
-  }
-}
-
-Pose tcpOf(const robot::ArmModel& arm, const std::vector<Pose>& links) {
-  return links[static_cast<std::size_t>(arm.tip)] * arm.tip_to_tcp;
-}
 
 JointVector interpolate(const ReplayTrajectory& traj, double t) {
   if (t <= traj.t.front()) return traj.q.front();
@@ -120,14 +42,27 @@ struct ArmAction {
   ObjectId object = -1;
   bool remove = true;
   const ReplayTrajectory* traj = nullptr;
-  double t0 = 0.0, t1 = 0.0, grasp_t = 0.0;
-  std::optional<double> release_t;
+  double t0 = 0.0, t1 = 0.0, grasp_t = 0.0, close_t = 0.0;
+  std::optional<double> release_t, open_t;
   Pose tcp_T_object = Pose::Identity();
 };
 
 struct Violation {
   double t = 0.0;
   std::string message;
+};
+
+/// Rule C's refinement: level l grows moving bodies by sweep_tolerance / 2 / 4^l, for samples
+/// 4^l times as dense; a pair still touching at the last level is within 0.03 mm.
+constexpr int kLevels = 4;
+
+/// What each arm is doing at one time.
+struct ArmState {
+  JointVector q;
+  const ArmAction* action = nullptr;  // the one whose trajectory has started (the last)
+  bool closed = false;                // the hand's preshape
+  ObjectId carried = -1;
+  const ArmAction* holder = nullptr;  // the action carrying it
 };
 
 class Replayer {
@@ -141,6 +76,8 @@ class Replayer {
       result_.note = "no_solution plan: nothing to replay";
       return result_;
     }
+    DUET_THROW_UNLESS(settings_.sweep_tolerance > 0.0,
+                      "validation settings: sweep_tolerance must be > 0");
     buildGeometry();
     if (collectActions()) return result_;  // structural violation
     checkKinematics();
@@ -160,26 +97,40 @@ class Replayer {
   }
   std::string stepLabel(std::size_t step) const { return "step " + std::to_string(step + 1); }
 
+  double growth(int level) const {
+    return 0.5 * settings_.sweep_tolerance / std::pow(4.0, level);
+  }
+
   void buildGeometry() {
+    for (int level = 0; level < kLevels; ++level)  // moving bodies, grown (rule C, sampling)
+      for (int a = 0; a < kNumArms; ++a)
+        for (const auto& b : robot_.arms[a].bodies)
+          grown_bodies_[level][a].emplace_back(b.name, b.shape, growth(level));
     for (int a = 0; a < kNumArms; ++a) {
-      for (const auto& b : robot_.arms[a].bodies) arm_bodies_[a].emplace_back(b.name, b.shape, 0.0);
-      for (const auto& [body, cell] : robot_.arms[a].cell_exclusions)
-        excluded_[a].insert({body, cell});
+      const auto& arm = robot_.arms[a];
+      for (const auto& [body, cell] : arm.cell_exclusions) excluded_[a].insert({body, cell});
+      self_pairs_[a] = detail::selfPairs(arm);
+      const int hand_joint = arm.tip >= 0 ? arm.links[static_cast<std::size_t>(arm.tip)].joint : -2;
+      for (const auto& b : arm.bodies)
+        rigid_with_hand_[a].push_back(arm.links[static_cast<std::size_t>(b.link)].joint ==
+                                      hand_joint);
     }
-    bool has_table = false;
+    table_ = -1;
     for (const auto& c : robot_.cell_bodies) {
       std::string lower = c.name;
       std::transform(lower.begin(), lower.end(), lower.begin(),
                      [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-      has_table = has_table || lower.find("table") != std::string::npos;
+      if (table_ < 0 && lower.find("table") != std::string::npos)
+        table_ = static_cast<int>(fixed_.size());
       fixed_.emplace_back("cell body " + inQuotes(c.name), c.shape, 0.0, c.origin);
     }
     num_cells_ = fixed_.size();
-    if (!has_table) {
+    if (table_ < 0) {
       const auto& t = robot_.table;
       Pose pose = Pose::Identity();
       pose.translation() << 0.5 * (t.x_min + t.x_max), 0.5 * (t.y_min + t.y_max),
           -0.5 * t.thickness;
+      table_ = static_cast<int>(fixed_.size());
       fixed_.emplace_back("the table",
                           Shape::box(t.x_max - t.x_min, t.y_max - t.y_min, t.thickness), 0.0, pose);
     }
@@ -187,7 +138,9 @@ class Replayer {
       fixed_.emplace_back("fixed object " + inQuotes(f.id), f.shape, 0.0, f.pose);
     for (const auto& o : scene_.objects) {
       objects_.emplace_back(o.id, o.shape, 0.0, o.pose);
-      carried_.emplace_back(o.id, o.shape, settings_.carried_tolerance, o.pose);
+      for (int level = 0; level < kLevels; ++level)
+        grown_carried_[level].emplace_back(o.id, o.shape, growth(level), o.pose);
+      lifted_.emplace_back(o.id, o.shape, -settings_.carried_tolerance, o.pose);
     }
   }
 
@@ -198,6 +151,38 @@ class Replayer {
   }
   bool isTarget(ObjectId o) const {
     return std::find(scene_.targets.begin(), scene_.targets.end(), o) != scene_.targets.end();
+  }
+
+  /// Rule G: the distance from the TCP to the object's grasp axis (or the nearest listed grasp,
+  /// with the angle), or an explanation when it is off.
+  std::string graspProblem(const Pose& tcp, const scene::Object& obj) const {
+    const Pose local = obj.pose.inverse() * tcp;
+    const double tol = settings_.grasp_tolerance;
+    if (!obj.grasps.empty()) {
+      double best = 1e300;
+      for (const Pose& g : obj.grasps) {
+        const double d = (g.translation() - local.translation()).norm();
+        const Eigen::AngleAxisd turn(g.linear().transpose() * local.linear());
+        if (std::abs(turn.angle()) <= settings_.grasp_angle_tolerance) best = std::min(best, d);
+      }
+      if (best <= tol) return {};
+      return best < 1e299 ? "its TCP " + fmt(best * 1000, 1) + " mm from the nearest listed grasp"
+                          : "its TCP turned away from every listed grasp";
+    }
+    const Shape& s = obj.shape;
+    const Eigen::Vector3d p = local.translation();
+    if (s.type == ShapeType::Sphere) {
+      if (p.norm() <= tol) return {};
+      return "its TCP " + fmt(p.norm() * 1000, 1) + " mm from the sphere's centre";
+    }
+    int axis = 2;  // a box: its most vertical axis
+    if (s.type == ShapeType::Box) obj.pose.linear().row(2).cwiseAbs().maxCoeff(&axis);
+    const double half = s.type == ShapeType::Box ? 0.5 * s.dims[axis] : 0.5 * s.dims.y();
+    Eigen::Vector3d off = p;
+    off[axis] = 0.0;
+    if (off.norm() <= tol && std::abs(p[axis]) <= half + tol) return {};
+    return "its TCP " + fmt(off.norm() * 1000, 1) + " mm from the object's axis, " +
+           fmt(p[axis] * 1000, 1) + " mm along it (half extent " + fmt(half * 1000, 1) + " mm)";
   }
 
   /// Builds the per-arm action lists; returns true (with the verdict set) on a structural
@@ -243,6 +228,8 @@ class Replayer {
         aa.t1 = traj.t.back();
         aa.grasp_t = *act->grasp_t;
         aa.release_t = act->release_t;
+        aa.close_t = act->close_t.value_or(aa.grasp_t);
+        aa.open_t = act->open_t ? act->open_t : act->release_t;
         constexpr double eps = 1e-9;
         if (aa.grasp_t < aa.t0 - eps || aa.grasp_t > aa.t1 + eps)
           candidate(aa.t0, where + " grasp_t " + fmt(aa.grasp_t) +
@@ -251,6 +238,15 @@ class Replayer {
         if (aa.release_t && (*aa.release_t < aa.grasp_t - eps || *aa.release_t > aa.t1 + eps))
           candidate(aa.t0, where + " release_t " + fmt(*aa.release_t) +
                                " s is not between grasp_t and the trajectory's end");
+        if (aa.close_t > aa.grasp_t + eps)
+          candidate(aa.grasp_t, where + " grasps at " + fmt(aa.grasp_t) +
+                                    " s with the hand still open (close_t " + fmt(aa.close_t) +
+                                    " s)");
+        if (aa.close_t < aa.t0 - eps)
+          candidate(aa.t0, where + " close_t " + fmt(aa.close_t) + " s is before its trajectory");
+        if (aa.release_t && (!aa.open_t || *aa.open_t < *aa.release_t - eps))
+          candidate(aa.open_t ? *aa.open_t : aa.t0,
+                    where + " opens the hand before it releases the object");
         if (!aa.remove && aa.release_t)
           candidate(*aa.release_t, where + " releases target " + inQuotes(act->object));
         if (aa.remove && isTarget(o))
@@ -273,21 +269,23 @@ class Replayer {
             candidate(aa.t0, where + " trajectory starts before its previous one ends at t=" +
                                  fmt(prev.t1) + " s");
         }
-        // The carried object's pose in the hand, from the TCP pose at grasp_t.
+        // The carried object's pose in the hand, from the TCP pose at grasp_t (rule G).
         std::vector<Pose> links;
-        linkPoses(arm, interpolate(traj, aa.grasp_t), links);
-        aa.tcp_T_object = tcpOf(arm, links).inverse() * scene_.objects[o].pose;
-        const double reach = aa.tcp_T_object.translation().norm();
-        if (reach > boundingRadius(scene_.objects[o].shape) + kGraspSlack)
-          candidate(aa.grasp_t, where + " grasps " + inQuotes(act->object) + " with its TCP " +
-                                    fmt(reach) + " m from the object's centre");
+        detail::linkPoses(arm, interpolate(traj, aa.grasp_t), links);
+        const Pose tcp = detail::tcpOf(arm, links);
+        aa.tcp_T_object = tcp.inverse() * scene_.objects[o].pose;
+        const std::string off = graspProblem(tcp, scene_.objects[o]);
+        if (!off.empty())
+          candidate(aa.grasp_t, where + " grasps " + inQuotes(act->object) + " with " + off);
         actions_[a].push_back(aa);
       }
     }
     return false;
   }
 
+  /// Rule K.
   void checkKinematics() {
+    const double slack = 1 + settings_.limit_tolerance;
     for (int a = 0; a < kNumArms; ++a) {
       const auto& arm = robot_.arms[a];
       JointVector previous = arm.home;
@@ -300,23 +298,38 @@ class Replayer {
             candidate(act.t0, where + " trajectory starts " + fmt(jump, 4) +
                                   " rad away from where the arm is");
         }
-        for (std::size_t k = 0; k < tr.t.size(); ++k) {
-          for (int j = 0; j < arm.dof(); ++j) {
-            const auto& lim = arm.joints[static_cast<std::size_t>(j)].limits;
+        const std::size_t n = tr.t.size();
+        for (int j = 0; j < arm.dof(); ++j) {
+          const auto& lim = arm.joints[static_cast<std::size_t>(j)].limits;
+          const std::string joint = " joint " + inQuotes(arm.joints[j].name);
+          const auto speed = [&](std::size_t k) {  // over [t_k, t_k+1]; at rest outside
+            return k + 1 < n ? (tr.q[k + 1][j] - tr.q[k][j]) / (tr.t[k + 1] - tr.t[k]) : 0.0;
+          };
+          for (std::size_t k = 0; k < n; ++k) {
             const double v = tr.q[k][j];
             if (v < lim.lower - settings_.position_tolerance ||
                 v > lim.upper + settings_.position_tolerance) {
-              candidate(tr.t[k], where + " joint " + inQuotes(arm.joints[j].name) + " at " +
-                                     fmt(v, 4) + " rad is outside its limits [" +
-                                     fmt(lim.lower, 4) + ", " + fmt(lim.upper, 4) + "]");
+              candidate(tr.t[k], where + joint + " at " + fmt(v, 4) +
+                                     " rad is outside its limits [" + fmt(lim.lower, 4) + ", " +
+                                     fmt(lim.upper, 4) + "]");
               break;
             }
-            if (k == 0) continue;
-            const double speed = std::abs(v - tr.q[k - 1][j]) / (tr.t[k] - tr.t[k - 1]);
-            if (speed > lim.max_velocity * (1 + settings_.velocity_tolerance) + 1e-6) {
-              candidate(tr.t[k - 1], where + " joint " + inQuotes(arm.joints[j].name) +
-                                         " moves at " + fmt(speed, 4) + " rad/s, limit " +
-                                         fmt(lim.max_velocity, 4) + " rad/s");
+            if (k + 1 < n && std::abs(speed(k)) > lim.max_velocity * slack + 1e-6) {
+              candidate(tr.t[k], where + joint + " moves at " + fmt(std::abs(speed(k)), 4) +
+                                     " rad/s, limit " + fmt(lim.max_velocity, 4) + " rad/s");
+              break;
+            }
+            // Velocity change at point k over half the intervals beside it.
+            const double before = k > 0 ? tr.t[k] - tr.t[k - 1] : 0.0;
+            const double after = k + 1 < n ? tr.t[k + 1] - tr.t[k] : 0.0;
+            const double span = 0.5 * (before + after);
+            if (span <= 0.0) continue;
+            const double accel =
+                std::abs(speed(k) - (k > 0 ? speed(k - 1) : 0.0)) / span;
+            if (accel > lim.max_acceleration * slack + 1e-6) {
+              candidate(tr.t[k], where + joint + " accelerates at " + fmt(accel, 4) +
+                                     " rad/s^2, limit " + fmt(lim.max_acceleration, 4) +
+                                     " rad/s^2");
               break;
             }
           }
@@ -326,143 +339,206 @@ class Replayer {
     }
   }
 
-  bool hit(const Geom& a, const Geom& b) {
-    if (!a.object->getAABB().overlap(b.object->getAABB())) return false;
-    ++result_.pair_checks;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(a.object.get(), b.object.get(), request, result);
-    return result.isCollision();
+  /// The state of arm `a` at time t.
+  ArmState stateAt(int a, double t) const {
+    ArmState s;
+    for (const ArmAction& act : actions_[a]) {
+      if (act.t0 <= t) s.action = &act;
+      if (t >= act.grasp_t && (!act.release_t || t < *act.release_t)) {
+        s.carried = act.object;
+        s.holder = &act;
+      }
+      if (t >= act.close_t && (!act.open_t || t < *act.open_t)) s.closed = true;
+    }
+    s.q = s.action ? interpolate(*s.action->traj, t) : robot_.arms[a].home;
+    return s;
   }
 
-  /// The arm's action whose trajectory has started by t (the last such), or null.
-  const ArmAction* activeAction(int a, double t) const {
-    const ArmAction* out = nullptr;
-    for (const ArmAction& act : actions_[a])
-      if (act.t0 <= t) out = &act;
-    return out;
-  }
-
-  /// Checks the world at time t; returns the first collision found.
-  std::optional<std::string> checkAt(double t) {
-    std::array<JointVector, kNumArms> q;
-    std::array<int, kNumArms> carried{-1, -1};
-    std::array<ObjectId, kNumArms> own{-1, -1};  // the object of the current (or held) action
-    std::array<std::size_t, kNumArms> step{0, 0};
-    std::vector<char> present(scene_.objects.size(), 1);
+  bool present(ObjectId o, double t) const {
     for (int a = 0; a < kNumArms; ++a)
-      for (const ArmAction& act : actions_[a]) {
-        if (act.remove && act.release_t && t >= *act.release_t) present[act.object] = 0;
-        if (t >= act.grasp_t && (!act.release_t || t < *act.release_t)) {
-          carried[a] = act.object;
-          present[act.object] = 0;
-        }
-      }
+      for (const ArmAction& act : actions_[a])
+        if (act.object == o && t >= act.grasp_t) return false;  // carried, then gone
+    return true;
+  }
+
+  bool exists(int a, std::size_t body, bool closed) const {
+    const auto p = robot_.arms[a].bodies[body].preshape;
+    return p == robot::HandPreshape::Any || (p == robot::HandPreshape::Closed) == closed;
+  }
+
+  bool hit(const Geom& x, const Geom& y) { return detail::touch(x, y, result_.pair_checks); }
+
+  /// Rule C at time t with the bodies grown for `level`; returns the first collision found.
+  std::optional<std::string> checkAt(double t, int level) {
+    auto& arm_bodies = grown_bodies_[level];
+    auto& carried = grown_carried_[level];
+    std::array<ArmState, kNumArms> st;
     for (int a = 0; a < kNumArms; ++a) {
+      st[a] = stateAt(a, t);
       const auto& arm = robot_.arms[a];
-      const ArmAction* act = activeAction(a, t);
-      q[a] = act ? interpolate(*act->traj, t) : arm.home;
-      if (act) {
-        step[a] = act->step;
-        if (t <= act->t1 || !act->remove) own[a] = act->object;
-      }
-      linkPoses(arm, q[a], links_);
+      detail::linkPoses(arm, st[a].q, links_);
       for (std::size_t b = 0; b < arm.bodies.size(); ++b) {
         const auto& body = arm.bodies[b];
-        arm_bodies_[a][b].place(body.link < 0
-                                    ? body.origin
-                                    : links_[static_cast<std::size_t>(body.link)] * body.origin);
+        arm_bodies[a][b].place(links_[static_cast<std::size_t>(body.link)] * body.origin);
       }
-      if (carried[a] >= 0) {
-        const ArmAction* holder = nullptr;
-        for (const ArmAction& x : actions_[a])
-          if (x.object == carried[a]) holder = &x;
-        carried_[carried[a]].place(tcpOf(arm, links_) * holder->tcp_T_object);
+      if (st[a].carried >= 0) {
+        const Pose at = detail::tcpOf(arm, links_) * st[a].holder->tcp_T_object;
+        carried[st[a].carried].place(at);
+        lifted_[st[a].carried].place(at);
+        const Pose& stood = scene_.objects[st[a].carried].pose;
+        near_stand_[a] = (at.translation() - stood.translation()).norm() <= settings_.stand_tolerance;
       }
     }
-    auto label = [&](int a) { return stepLabel(step[a]) + ": " + armName(a); };
+    const auto label = [&](int a) {
+      return stepLabel(st[a].action ? st[a].action->step : 0) + ": " + armName(a);
+    };
+    std::vector<char> here(scene_.objects.size());
+    for (std::size_t o = 0; o < here.size(); ++o) here[o] = present(static_cast<ObjectId>(o), t);
     for (int a = 0; a < kNumArms; ++a) {
-      auto& bodies = arm_bodies_[a];
+      auto& bodies = arm_bodies[a];
+      const bool closed = st[a].closed;
       for (std::size_t b = 0; b < bodies.size(); ++b) {
-        for (std::size_t f = 0; f < fixed_.size(); ++f) {
+        if (!exists(a, b, closed)) continue;
+        for (std::size_t f = 0; f < fixed_.size(); ++f) {  // C1
           if (f < num_cells_ && excluded_[a].count({static_cast<int>(b), static_cast<int>(f)}))
             continue;
           if (hit(bodies[b], fixed_[f]))
             return label(a) + " body " + inQuotes(bodies[b].name) + " hits " + fixed_[f].name;
         }
+        for (std::size_t o = 0; o < objects_.size(); ++o)
+          if (here[o] && hit(bodies[b], objects_[o]))
+            return label(a) + " body " + inQuotes(bodies[b].name) + " hits object " +
+                   inQuotes(objects_[o].name) +
+                   (st[a].action && st[a].action->object == static_cast<ObjectId>(o)
+                        ? " before grasping it"
+                        : "");
       }
-      for (const auto& [i, j] : robot_.arms[a].self_pairs)
-        if (hit(bodies[static_cast<std::size_t>(i)], bodies[static_cast<std::size_t>(j)]))
+      for (const auto& [i, j] : self_pairs_[a])  // C2
+        if (exists(a, static_cast<std::size_t>(i), closed) &&
+            exists(a, static_cast<std::size_t>(j), closed) && hit(bodies[i], bodies[j]))
           return label(a) + " self-collision: " + inQuotes(bodies[i].name) + " and " +
                  inQuotes(bodies[j].name);
-      for (std::size_t o = 0; o < objects_.size(); ++o) {
-        if (!present[o] || static_cast<ObjectId>(o) == own[a]) continue;
-        for (auto& body : bodies)
-          if (hit(body, objects_[o]))
-            return label(a) + " body " + inQuotes(body.name) + " hits object " +
-                   inQuotes(objects_[o].name);
-      }
-      if (carried[a] >= 0) {
-        Geom& c = carried_[carried[a]];
-        for (const auto& f : fixed_)
-          if (hit(c, f))
-            return label(a) + ": carried object " + inQuotes(c.name) + " hits " + f.name;
+      if (st[a].carried >= 0) {  // C4
+        const Geom& c = carried[st[a].carried];
+        for (std::size_t f = 0; f < fixed_.size(); ++f) {
+          const bool table = static_cast<int>(f) == table_;
+          if (table && near_stand_[a] ? hit(lifted_[st[a].carried], fixed_[f]) : hit(c, fixed_[f]))
+            return label(a) + ": carried object " + inQuotes(c.name) + " hits " + fixed_[f].name;
+        }
         for (std::size_t o = 0; o < objects_.size(); ++o)
-          if (present[o] && hit(c, objects_[o]))
+          if (here[o] && hit(c, objects_[o]))
             return label(a) + ": carried object " + inQuotes(c.name) + " hits object " +
                    inQuotes(objects_[o].name);
+        for (std::size_t b = 0; b < bodies.size(); ++b)
+          if (!rigid_with_hand_[a][b] && exists(a, b, closed) && hit(c, bodies[b]))
+            return label(a) + ": carried object " + inQuotes(c.name) + " hits its arm's body " +
+                   inQuotes(bodies[b].name);
       }
     }
-    const std::string both = stepLabel(std::max(step[0], step[1])) + ": ";
-    for (auto& b1 : arm_bodies_[0]) {
-      for (auto& b2 : arm_bodies_[1])
-        if (hit(b1, b2))
-          return both + "R1 body " + inQuotes(b1.name) + " hits R2 body " + inQuotes(b2.name);
+    const std::string both = stepLabel(std::max(st[0].action ? st[0].action->step : 0,
+                                                 st[1].action ? st[1].action->step : 0)) +
+                             ": ";
+    for (std::size_t i = 0; i < arm_bodies[0].size(); ++i) {  // C3
+      if (!exists(0, i, st[0].closed)) continue;
+      for (std::size_t j = 0; j < arm_bodies[1].size(); ++j)
+        if (exists(1, j, st[1].closed) && hit(arm_bodies[0][i], arm_bodies[1][j]))
+          return both + "R1 body " + inQuotes(arm_bodies[0][i].name) + " hits R2 body " +
+                 inQuotes(arm_bodies[1][j].name);
     }
     for (int a = 0; a < kNumArms; ++a) {
       const int other = 1 - a;
-      if (carried[other] < 0) continue;
-      Geom& c = carried_[carried[other]];
-      for (auto& body : arm_bodies_[a])
-        if (hit(body, c))
-          return both + armName(a) + " body " + inQuotes(body.name) + " hits object " +
-                 inQuotes(c.name) + " carried by " + armName(other);
+      if (st[other].carried < 0) continue;
+      const Geom& c = carried[st[other].carried];
+      for (std::size_t b = 0; b < arm_bodies[a].size(); ++b)
+        if (exists(a, b, st[a].closed) && hit(arm_bodies[a][b], c))
+          return both + armName(a) + " body " + inQuotes(arm_bodies[a][b].name) +
+                 " hits object " + inQuotes(c.name) + " carried by " + armName(other);
     }
-    if (carried[0] >= 0 && carried[1] >= 0 && hit(carried_[carried[0]], carried_[carried[1]]))
-      return both + "object " + inQuotes(carried_[carried[0]].name) +
-             " carried by R1 hits object " + inQuotes(carried_[carried[1]].name) + " carried by R2";
+    if (st[0].carried >= 0 && st[1].carried >= 0 &&
+        hit(carried[st[0].carried], carried[st[1].carried]))
+      return both + "object " + inQuotes(carried[st[0].carried].name) +
+             " carried by R1 hits object " + inQuotes(carried[st[1].carried].name) +
+             " carried by R2";
+    return std::nullopt;
+  }
+
+  /// The sample times: every point and event, each interval split so that no body point (nor a
+  /// carried object) moves more than sweep_tolerance within it.
+  std::vector<double> sampleTimes(double end) const {
+    std::vector<double> times{0.0, end};
+    for (int a = 0; a < kNumArms; ++a) {
+      const auto& arm = robot_.arms[a];
+      for (const ArmAction& act : actions_[a]) {
+        const auto& obj = scene_.objects[static_cast<std::size_t>(act.object)];
+        const std::vector<double> lever =
+            detail::leverBounds(arm, act.tcp_T_object.translation().norm() +
+                                         detail::boundingRadius(obj.shape));
+        const ReplayTrajectory& tr = *act.traj;
+        for (double e : {act.grasp_t, act.close_t}) times.push_back(e);
+        for (const auto& e : {act.release_t, act.open_t})
+          if (e) times.push_back(*e);
+        for (std::size_t k = 0; k < tr.t.size(); ++k) {
+          times.push_back(tr.t[k]);
+          if (k + 1 == tr.t.size()) break;
+          double travel = 0.0;
+          for (int j = 0; j < arm.dof(); ++j)
+            travel += std::abs(tr.q[k + 1][j] - tr.q[k][j]) * lever[static_cast<std::size_t>(j)];
+          const double pieces = std::ceil(travel / settings_.sweep_tolerance);
+          DUET_THROW_UNLESS(times.size() + pieces < 5e7,
+                            plan_.source + ": the plan moves too far to replay");
+          for (int i = 1; i < static_cast<int>(pieces); ++i)
+            times.push_back(tr.t[k] + (tr.t[k + 1] - tr.t[k]) * i / pieces);
+        }
+      }
+    }
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(),
+                            [](double x, double y) { return std::abs(x - y) < 1e-12; }),
+                times.end());
+    return times;
+  }
+
+  std::optional<std::string> check(double t, int level) {
+    ++result_.samples_checked;
+    return checkAt(t, level);
+  }
+
+  /// [a, b] moves no body point more than sweep_tolerance / 4^level, and a grown check at one of
+  /// its ends (`at_a`, `at_b`) found a collision: it is split in 4 and its pieces checked with
+  /// bodies grown 4 times less, down to the last level, where a collision is reported.
+  std::optional<Violation> refine(double a, double b, int level,
+                                  const std::optional<std::string>& at_a,
+                                  const std::optional<std::string>& at_b) {
+    if (level + 1 == kLevels) return at_a ? Violation{a, *at_a} : Violation{b, *at_b};
+    std::optional<std::string> left = at_a ? check(a, level + 1) : std::nullopt;
+    for (int i = 1; i <= 4; ++i) {
+      const double s = i == 4 ? b : a + (b - a) * i / 4.0;
+      std::optional<std::string> right = check(s, level + 1);
+      if (left || right)
+        if (auto v = refine(a + (b - a) * (i - 1) / 4.0, s, level + 1, left, right)) return v;
+      left = std::move(right);
+    }
     return std::nullopt;
   }
 
   void replay() {
     double end = 0.0;
-    std::vector<double> times;
     for (int a = 0; a < kNumArms; ++a)
-      for (const ArmAction& act : actions_[a]) {
-        end = std::max(end, act.t1);
-        times.insert(times.end(), act.traj->t.begin(), act.traj->t.end());
-        times.push_back(act.grasp_t);
-        if (act.release_t) times.push_back(*act.release_t);
-      }
+      for (const ArmAction& act : actions_[a]) end = std::max(end, act.t1);
     result_.duration = end;
-    DUET_THROW_UNLESS(end / settings_.sample_period < 5e7,
-                      plan_.source + ": plan lasts " + fmt(end) + " s, too long to replay");
-    DUET_THROW_UNLESS(settings_.sample_period > 0.0,
-                      "validation settings: sample_period must be > 0");
-    for (double t = 0.0; t < end; t += settings_.sample_period) times.push_back(t);
-    times.push_back(0.0);
-    times.push_back(end);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(),
-                            [](double x, double y) { return std::abs(x - y) < 1e-12; }),
-                times.end());
-    for (double t : times) {
-      if (earliest_ && t > earliest_->t) break;
-      ++result_.samples_checked;
-      if (auto v = checkAt(t)) {
-        setViolation(t, *v);
-        return;
-      }
+    const std::vector<double> times = sampleTimes(end);
+    std::optional<std::string> previous = check(times.front(), 0);
+    std::optional<Violation> found;
+    if (previous && times.size() == 1) found = Violation{times.front(), *previous};
+    for (std::size_t k = 1; k < times.size() && !found; ++k) {
+      if (earliest_ && times[k - 1] > earliest_->t) break;
+      std::optional<std::string> here = check(times[k], 0);
+      if (previous || here) found = refine(times[k - 1], times[k], 0, previous, here);
+      previous = std::move(here);
+    }
+    if (found && !(earliest_ && earliest_->t <= found->t)) {
+      setViolation(found->t, found->message);
+      return;
     }
     if (earliest_) setViolation(earliest_->t, earliest_->message);
   }
@@ -494,11 +570,16 @@ class Replayer {
   ValidationResult result_;
   std::optional<Violation> earliest_;
   std::array<std::vector<ArmAction>, kNumArms> actions_;
-  std::array<std::vector<Geom>, kNumArms> arm_bodies_;
+  std::array<std::array<std::vector<Geom>, kNumArms>, kLevels> grown_bodies_;  // growth(level)
   std::array<std::set<std::pair<int, int>>, kNumArms> excluded_;
+  std::array<std::vector<std::pair<int, int>>, kNumArms> self_pairs_;
+  std::array<std::vector<char>, kNumArms> rigid_with_hand_;
+  std::array<bool, kNumArms> near_stand_{};
   std::vector<Geom> fixed_;  // cell bodies first, then the table if the cell has none, then fixed
   std::size_t num_cells_ = 0;
-  std::vector<Geom> objects_, carried_;
+  int table_ = -1;
+  std::vector<Geom> objects_, lifted_;
+  std::array<std::vector<Geom>, kLevels> grown_carried_;  // growth(level)
   std::vector<Pose> links_;
 };
 

@@ -146,11 +146,11 @@ TEST_P(BothPhases, AttachedObject) {
   const JointVector straight = q2(0, 0);
   EXPECT_EQ(members(world.checkState(0, straight).hits), (std::vector<ObjectId>{0}));
 
-  Attachment att{0, Pose::Identity()};
+  Attachment att{0, Pose::Identity(), true};
   scene::Scene alone;
   alone.objects = {scene.objects[0]};
   CollisionWorld lone(robot, alone, settings());
-  // Held where it stands: touching the table is tolerated, so is 1 mm into it; 3 mm is not.
+  // Lifted from where it stands: touching the table is tolerated, so is 1 mm into it; 3 mm is not.
   CheckResult r = lone.checkState(0, straight, &att);
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_TRUE(r.hits.none());  // never the attached object itself
@@ -159,9 +159,17 @@ TEST_P(BothPhases, AttachedObject) {
   att.tcp_T_object = translation(0, 0, -0.003);
   EXPECT_TRUE(lone.checkState(0, straight, &att).fixed_collision);
   EXPECT_EQ(lone.describeFixedCollision(0, straight, &att), "carried object vs table");
+  // Carried elsewhere, it meets the padded table at its true size: standing on it is contact,
+  // 3 mm above it (beyond the 2.5 mm padding) is not.
+  att.lifting = false;
+  att.tcp_T_object = Pose::Identity();
+  EXPECT_TRUE(lone.checkState(0, straight, &att).fixed_collision);
+  att.tcp_T_object = translation(0, 0, 0.003);
+  EXPECT_FALSE(lone.checkState(0, straight, &att).fixed_collision);
 
   // The carried object overlaps O1 (axes 0.05 apart); the arm alone does not reach it.
   att.tcp_T_object = Pose::Identity();
+  att.lifting = true;
   r = world.checkState(0, straight, &att);
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{1}));

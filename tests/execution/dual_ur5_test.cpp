@@ -179,7 +179,8 @@ scene::Scene crossedMiddle() {
   scene::Scene scene;
   scene.name = "middle";
   scene.robot = "dual_ur5";
-  scene.objects = {cylinder("A", 0.50, 0.05), cylinder("B", 0.50, -0.05)};
+  // 0.16 m apart: the open hand grasping one misses the other.
+  scene.objects = {cylinder("A", 0.50, 0.08), cylinder("B", 0.50, -0.08)};
   scene.targets = {0, 1};
   scene.assign = {{0, 1}, {1, 0}};
   return scene;

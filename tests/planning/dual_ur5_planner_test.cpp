@@ -66,6 +66,12 @@ PlannerSettings settingsFor(PlannerKind kind) {
   return s;
 }
 
+/// The attachment of segment i of `p`: the object lifted off the table on the segment after
+/// the grasp, carried on the later ones.
+collision::Attachment attachmentOn(const MotionQuery& q, const ActionPath& p, std::size_t i) {
+  return {q.object, p.tcp_T_object, i == p.grasp_index};
+}
+
 /// Certifies every segment (CollisionWorld::certifyMotion, carried object on the carried
 /// segments): no fixed collision anywhere, and the removable objects hit (outside the object
 /// itself and `gone`) are exactly the blocking set, so the path is free once it is gone.
@@ -75,12 +81,14 @@ void expectCertifiedFree(collision::CollisionWorld& world, const MotionQuery& q,
   const ActionPath& p = *r.path;
   ObjectSet keep = ~q.gone;
   keep.reset(static_cast<std::size_t>(q.object));
-  const collision::Attachment att{q.object, p.tcp_T_object};
   ObjectSet hit;
   for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
+    const collision::Attachment att = attachmentOn(q, p, i);
     const auto c = world.certifyMotion(q.arm, p.waypoints[i], p.waypoints[i + 1],
                                        p.carriedOn(i) ? &att : nullptr, false);
     EXPECT_FALSE(c.fixed_collision) << "segment " << i << " of " << p.waypoints.size() - 1;
+    if (i < p.grasp_index)  // the object is an obstacle until the hand closes on it
+      EXPECT_FALSE(c.hits.test(static_cast<std::size_t>(q.object))) << "segment " << i;
     hit |= c.hits & keep;
   }
   EXPECT_EQ(hit, r.blocking_set) << "certified hits vs blocking set";
@@ -104,9 +112,9 @@ void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const Motio
   }
   EXPECT_FALSE(r.blocking_set.test(static_cast<std::size_t>(q.object)));
   ObjectSet allowed = r.blocking_set | q.gone;
-  allowed.set(static_cast<std::size_t>(q.object));
-  const collision::Attachment att{q.object, p.tcp_T_object};
   for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
+    if (i == p.grasp_index) allowed.set(static_cast<std::size_t>(q.object));  // held from here
+    const collision::Attachment att = attachmentOn(q, p, i);
     const auto c = world.checkMotion(q.arm, p.waypoints[i], p.waypoints[i + 1], 0.01,
                                      p.carriedOn(i) ? &att : nullptr, false);
     EXPECT_FALSE(c.fixed_collision)

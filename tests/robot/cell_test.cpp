@@ -30,22 +30,48 @@ TEST(Cell, Structure) {
     EXPECT_EQ(arm.dof(), 6);
     EXPECT_EQ(arm.jointNames()[0], arm.name + "_shoulder_pan_joint");
     EXPECT_EQ(arm.jointNames()[5], arm.name + "_wrist_3_joint");
-    EXPECT_EQ(arm.bodies.size(), 14u);  // base, 6 link capsules, palm, 3 fingers x 2
+    EXPECT_EQ(arm.bodies.size(), 20u);  // base, 6 link capsules, palm, 3 fingers x 2, open and closed
     EXPECT_NEAR(arm.joints[2].limits.upper, M_PI, 1e-12);
     EXPECT_NEAR(arm.joints[0].limits.lower, -2 * M_PI, 1e-12);
     EXPECT_DOUBLE_EQ(arm.joints[0].limits.max_velocity, 3.15);
     EXPECT_DOUBLE_EQ(arm.joints[0].limits.max_acceleration, 3.0);
-    int capsules = 0;
-    for (const auto& body : arm.bodies) capsules += body.shape.type == ShapeType::Capsule;
-    EXPECT_EQ(capsules, 12);
-    // Self pairs: none on the same or adjacent joint groups.
-    for (const auto& [a, b] : arm.self_pairs) {
-      const int ja =
-          arm.links[static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(a)].link)].joint;
-      const int jb =
-          arm.links[static_cast<std::size_t>(arm.bodies[static_cast<std::size_t>(b)].link)].joint;
-      EXPECT_GT(std::abs(ja - jb), 1);
+    int capsules = 0, open = 0, closed = 0;
+    for (const auto& body : arm.bodies) {
+      capsules += body.shape.type == ShapeType::Capsule;
+      open += body.preshape == robot::HandPreshape::Open;
+      closed += body.preshape == robot::HandPreshape::Closed;
     }
+    EXPECT_EQ(capsules, 18);
+    EXPECT_EQ(open, 6);
+    EXPECT_EQ(closed, 6);
+    // Self pairs: never rigidly joined (same joint) or URDF parent and child, never an open and
+    // a closed finger; wrist 2 and the palm (not parent and child: the flange lies between its
+    // child wrist 3 and the hand) are a pair, wrist 2 and wrist 3 are not.
+    const auto body = [&](const std::string& name) {
+      for (std::size_t i = 0; i < arm.bodies.size(); ++i)
+        if (arm.bodies[i].name == name) return static_cast<int>(i);
+      return -1;
+    };
+    const auto paired = [&](int a, int b) {
+      for (auto [i, j] : arm.self_pairs)
+        if ((i == a && j == b) || (i == b && j == a)) return true;
+      return false;
+    };
+    for (const auto& [a, b] : arm.self_pairs) {
+      const auto& ba = arm.bodies[static_cast<std::size_t>(a)];
+      const auto& bb = arm.bodies[static_cast<std::size_t>(b)];
+      const auto& la = arm.links[static_cast<std::size_t>(ba.link)];
+      const auto& lb = arm.links[static_cast<std::size_t>(bb.link)];
+      EXPECT_NE(la.joint, lb.joint);
+      EXPECT_NE(la.parent, bb.link);
+      EXPECT_NE(lb.parent, ba.link);
+      EXPECT_FALSE(ba.preshape != bb.preshape && ba.preshape != robot::HandPreshape::Any &&
+                   bb.preshape != robot::HandPreshape::Any);
+    }
+    const std::string n = arm.name;
+    EXPECT_TRUE(paired(body(n + "_wrist_2_capsule"), body(n + "_palm")));
+    EXPECT_FALSE(paired(body(n + "_wrist_2_capsule"), body(n + "_wrist_3_capsule")));
+    EXPECT_FALSE(paired(body(n + "_forearm_capsule"), body(n + "_wrist_1_capsule")));  // excluded
     EXPECT_FALSE(arm.self_pairs.empty());
     // The base is excluded against the mount only.
     ASSERT_EQ(arm.cell_exclusions.size(), 1u);

@@ -1,7 +1,9 @@
 #pragma once
 // A hand-built planar dual arm over a table, for validator tests that must not depend on the
 // shipped robot: each arm has two revolute joints about z at height 0.3 m, capsule links of
-// 0.4 and 0.3 m and a box hand; R1's base is at y = +0.5, R2's at y = -0.5.
+// 0.4 and 0.3 m and a box hand, the TCP 0.06 m beyond the flange; R1's base is at y = +0.5,
+// R2's at y = -0.5. Objects stand 4 mm above the table (the toy grasps and carries them
+// without lifting).
 
 #include <cmath>
 
@@ -42,14 +44,14 @@ inline robot::RobotModel toyRobot() {
       robot::ArmJoint joint;
       joint.name = n + "_joint" + std::to_string(j);
       joint.origin = j == 0 ? Pose::Identity() : translation(0.4, 0, 0);
-      joint.limits = {-M_PI, M_PI, 1.0, 2.0};
+      joint.limits = {-M_PI, M_PI, 1.0, 100.0};  // light: its test plans start at speed
       arm.joints.push_back(joint);
     }
-    arm.links = {{n + "_upper", 0, Pose::Identity()},
-                 {n + "_fore", 1, Pose::Identity()},
-                 {n + "_flange", 1, translation(0.3, 0, 0)}};
+    arm.links = {{n + "_upper", 0, Pose::Identity(), -1},
+                 {n + "_fore", 1, Pose::Identity(), 0},
+                 {n + "_flange", 1, translation(0.3, 0, 0), 1}};
     arm.tip = 2;
-    arm.tip_to_tcp = translation(0.03, 0, 0);
+    arm.tip_to_tcp = translation(0.06, 0, 0);  // on the axis of an object 0.76 m out
     arm.bodies.push_back(capsuleAlongX(n + "_upper/0", 0, 0.0, 0.4, 0.03));
     arm.bodies.push_back(capsuleAlongX(n + "_fore/0", 1, 0.0, 0.3, 0.03));
     robot::CollisionBody hand;
@@ -79,7 +81,7 @@ inline scene::Object cylinder(std::string id, double x, double y, double r = 0.0
   scene::Object o;
   o.id = std::move(id);
   o.shape = Shape::cylinder(r, h);
-  o.pose = translation(x, y, h / 2);
+  o.pose = translation(x, y, h / 2 + 0.004);  // carried at this height: clear of the table
   return o;
 }
 

@@ -57,31 +57,33 @@ ValidationResult run(const scene::Scene& scene, const json& plan) {
 TEST(Validator, PassesAHandMadeValidPlan) {
   const ValidationResult r = run(toyScene(), validPlan());
   EXPECT_TRUE(r.valid) << r.first_violation;
-  EXPECT_GT(r.samples_checked, 800u);  // every 5 ms over 4 s, plus the points
+  EXPECT_GT(r.samples_checked, 800u);  // no body point moving 2 mm between samples, over 4 s
   EXPECT_NEAR(r.duration, 4.0, 1e-12);
   EXPECT_GT(r.pair_checks, 0u);
 }
 
 TEST(Validator, ArmThroughAnObject) {
   scene::Scene scene = toyScene();
-  // In R1's sweep, 0.495 m from its base at 45 degrees: the forearm capsule (r 0.03) touches the
-  // cylinder (r 0.03) when the arm is within asin(0.06 / 0.495) of 45 degrees: at t = 0.845 s.
+  // In R1's sweep, 0.495 m from its base at 45 degrees: the forearm capsule (r 0.03, grown by
+  // the 1 mm sweep allowance) touches the cylinder (r 0.03) when the arm is within
+  // asin(0.061 / 0.495) of 45 degrees: from t = 0.8427 s (0.8453 s at true size).
   scene.objects.push_back(cylinder("O2", 0.35, 0.85));
   const ValidationResult r = run(scene, validPlan());
   ASSERT_FALSE(r.valid);
   ASSERT_TRUE(r.violation_t);
-  EXPECT_GE(*r.violation_t, 0.845);
-  EXPECT_LE(*r.violation_t, 0.851);
+  EXPECT_GE(*r.violation_t, 0.8426);
+  EXPECT_LE(*r.violation_t, 0.8453);
   EXPECT_NE(r.first_violation.find("step 1: R1 body 'R1_fore/0' hits object 'O2'"),
             std::string::npos)
       << r.first_violation;
 }
 
 TEST(Validator, RemovedObjectIsGoneAfterItsRelease) {
-  // R1 first removes O2 (which stands in its later sweep), then grasps T through O2's place.
+  // R1 first removes O2 (at its TCP's reach at 45 degrees: grasped at t = 1 s, carried home,
+  // released at t = 2 s), then grasps T (t = 4 s) and carries it home through O2's place.
   scene::Scene scene = toyScene();
-  // 0.6 m from R1's base at 45 degrees: on the forearm's sweep.
-  scene.objects.push_back(cylinder("O2", 0.6 * std::cos(M_PI / 4), 0.5 + 0.6 * std::sin(M_PI / 4)));
+  scene.objects.push_back(
+      cylinder("O2", 0.76 * std::cos(M_PI / 4), 0.5 + 0.76 * std::sin(M_PI / 4)));
   json plan = validPlan();
   json removal = {{"object", "O2"},
                   {"action", "remove"},
@@ -92,16 +94,20 @@ TEST(Validator, RemovedObjectIsGoneAfterItsRelease) {
   json grasp = {{"object", "T"},
                 {"action", "grasp"},
                 {"grasp_t", 4.0},
-                {"trajectory", linear("R1", 2, 4, {M_PI / 2, 0}, {0, 0})}};
+                {"trajectory", concat(linear("R1", 2, 4, {M_PI / 2, 0}, {0, 0}),
+                                      linear("R1", 4, 6, {0, 0}, {M_PI / 2, 0}))}};
   plan["steps"] = {{{"R1", removal}, {"R2", nullptr}}, {{"R1", grasp}, {"R2", nullptr}}};
   scene.objects.erase(scene.objects.begin() + 1);  // no O (R2's object) in this scene
   ValidationResult r = run(scene, plan);
   EXPECT_TRUE(r.valid) << r.first_violation;
-  // Without the removal, the grasp sweeps through O2.
+  // Without the removal, T is carried through O2.
+  for (auto& p : grasp["trajectory"]["points"]) p["t"] = p["t"].get<double>() - 2.0;
+  grasp["grasp_t"] = 2.0;
   plan["steps"] = {{{"R1", grasp}, {"R2", nullptr}}};
   r = run(scene, plan);
   EXPECT_FALSE(r.valid);
-  EXPECT_NE(r.first_violation.find("hits object 'O2'"), std::string::npos) << r.first_violation;
+  EXPECT_NE(r.first_violation.find("carried object 'T' hits object 'O2'"), std::string::npos)
+      << r.first_violation;
 }
 
 TEST(Validator, VelocityTooHigh) {
@@ -241,6 +247,150 @@ TEST(Validator, NoSolutionAndAbstractPlans) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("'O9' is not a removable object"), std::string::npos);
   }
+}
+
+TEST(Validator, FingerThroughItsOwnObjectBeforeTheGrasp) {
+  // A finger beside the TCP (inner edge 5 mm from T's side at the grasp): swinging in about
+  // the base it passes through T (at q0 = 0.053 rad its centre line crosses T's axis), 0.1 s
+  // before the grasp. The object is an obstacle until grasp_t.
+  robot::RobotModel robot = toyRobot();
+  robot::CollisionBody finger;
+  finger.name = "R1_finger/0";
+  finger.link = 2;
+  finger.shape = Shape::box(0.06, 0.01, 0.02);
+  finger.origin = testing::translation(0.06, -0.04, 0.0);
+  robot.arms[0].bodies.push_back(finger);
+  const auto replay = [&](const json& plan) {
+    return validatePlan(robot, toyScene(), parsePlanJson(plan.dump(), "plan.json"));
+  };
+  const ValidationResult r = replay(validPlan());
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("step 1: R1 body 'R1_finger/0' hits object 'T' before grasping it"),
+            std::string::npos)
+      << r.first_violation;
+  ASSERT_TRUE(r.violation_t);
+  EXPECT_LT(*r.violation_t, 2.0);
+  EXPECT_GT(*r.violation_t, 1.8);
+  // Arriving along the finger (R1 pointing at T from the start) it stays clear.
+  json plan = validPlan();
+  plan["steps"][0]["R1"]["trajectory"] = linear("R1", 0, 2, {0, 0}, {0, 0});
+  robot.arms[0].home = JointVector::Zero(2);
+  EXPECT_TRUE(replay(plan).valid) << replay(plan).first_violation;
+}
+
+TEST(Validator, AccelerationTooHigh) {
+  // Rest to pi/4 rad/s within half a 10 ms interval: 157 rad/s^2 at the first point, limit 100
+  // (the toy is light); at half the speed 79 rad/s^2.
+  json plan = validPlan();
+  json points = json::array();
+  for (int k = 0; k <= 200; ++k)
+    points.push_back({{"t", k * 0.01}, {"q", {M_PI / 2 - 0.01 * k * (M_PI / 4), 0.0}}});
+  plan["steps"][0]["R1"]["trajectory"]["points"] = points;
+  plan["steps"][0]["R1"]["grasp_t"] = 2.0;
+  ValidationResult r = run(toyScene(), plan);
+  EXPECT_NE(r.first_violation.find("accelerates at"), std::string::npos) << r.first_violation;
+  for (auto& p : plan["steps"][0]["R1"]["trajectory"]["points"])
+    p["q"][0] = M_PI / 2 - (M_PI / 2 - p["q"][0].get<double>()) * 0.5;
+  // Within the limit (the grasp is then off T).
+  r = run(toyScene(), plan);
+  EXPECT_EQ(r.first_violation.find("accelerates at"), std::string::npos) << r.first_violation;
+}
+
+TEST(Validator, TimeScaledByHalfBreaksTheLimits) {
+  json plan = validPlan();
+  for (const char* arm : {"R1", "R2"}) {
+    json& a = plan["steps"][0][arm];
+    for (auto& p : a["trajectory"]["points"]) p["t"] = 0.5 * p["t"].get<double>();
+    for (const char* key : {"grasp_t", "release_t"})
+      if (a.contains(key)) a[key] = 0.5 * a[key].get<double>();
+  }
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("rad/s, limit 1.0000 rad/s"), std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, GraspTooEarlyIsOffTheAxis) {
+  // 0.1 s early R1 is 0.0785 rad short: its TCP 60 mm from T's axis.
+  json plan = validPlan();
+  plan["steps"][0]["R1"]["grasp_t"] = 1.9;
+  const ValidationResult r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("t=1.900 s: step 1: R1 grasps 'T' with its TCP 59.7 mm from the "
+                                   "object's axis"),
+            std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, ContactBetweenSamplesIsFound) {
+  // R1's hand corner (0.7211 m from its base) sweeps past a thin post at 45 degrees; with only
+  // the trajectory's two end points, 2 s apart. 0.05 mm deep the contact lasts about 3 ms; at
+  // 1.5 mm clearance the plan is valid (moving bodies are grown by half the 2 mm sweep bound).
+  const double corner = std::hypot(0.72, 0.04);
+  for (const auto& [gap, valid] : {std::pair{-0.00005, false}, std::pair{0.0015, true}}) {
+    scene::Scene scene = toyScene();
+    const double d = corner + 0.01 + gap;
+    scene.fixed.push_back(
+        cylinder("post", d * std::cos(M_PI / 4), 0.5 + d * std::sin(M_PI / 4), 0.01, 0.5));
+    json plan = validPlan();
+    plan["steps"][0]["R1"]["trajectory"] = linear("R1", 0, 2, {M_PI / 2, 0}, {0, 0});
+    json& points = plan["steps"][0]["R1"]["trajectory"]["points"];
+    points = json::array({points.front(), points.back()});
+    const ValidationResult r = run(scene, plan);
+    EXPECT_EQ(r.valid, valid) << gap << ": " << r.first_violation;
+    if (!valid)
+      EXPECT_NE(r.first_violation.find("hits fixed object 'post'"), std::string::npos)
+          << r.first_violation;
+  }
+}
+
+TEST(Validator, SelfPairsFollowTheLinkTree) {
+  // The hand box on the flange (child of the forearm) is checked against the upper arm, not
+  // against the forearm, its parent; a description's exclusion removes a pair.
+  robot::RobotModel robot = toyRobot();
+  robot.arms[0].self_pairs.clear();  // the validator derives its own
+  json plan = validPlan();
+  // R1 folds its forearm back over the upper arm: the hand reaches the upper arm.
+  plan["steps"][0]["R1"]["trajectory"] =
+      concat(linear("R1", 0, 3, {M_PI / 2, 0}, {M_PI / 2, 3.0}), linear("R1", 3, 6, {M_PI / 2, 3.0},
+                                                                          {0, 0}));
+  plan["steps"][0]["R1"]["grasp_t"] = 6.0;
+  const auto replay = [&]() {
+    return validatePlan(robot, toyScene(), parsePlanJson(plan.dump(), "plan.json"));
+  };
+  ValidationResult r = replay();
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("self-collision: 'R1_upper/0' and 'R1_hand/0'"),
+            std::string::npos)
+      << r.first_violation;
+  robot.arms[0].self_collision_exclusions = {{"R1_upper", "R1_flange"}};
+  r = replay();
+  EXPECT_EQ(r.first_violation.find("self-collision"), std::string::npos) << r.first_violation;
+}
+
+TEST(Validator, HandPreshapes) {
+  // An open-only finger reaching into T's place exists only until close_t: closing before the
+  // arm arrives (close_t early) takes it away; the closed one is there from close_t.
+  robot::RobotModel robot = toyRobot();
+  robot::CollisionBody open_finger;
+  open_finger.name = "R1_open/0";
+  open_finger.link = 2;
+  open_finger.shape = Shape::box(0.05, 0.01, 0.01);
+  open_finger.origin = testing::translation(0.06, 0.0, 0.0);  // through T's axis at the grasp
+  open_finger.preshape = robot::HandPreshape::Open;
+  robot.arms[0].bodies.push_back(open_finger);
+  json plan = validPlan();
+  auto replay = [&]() {
+    return validatePlan(robot, toyScene(), parsePlanJson(plan.dump(), "plan.json"));
+  };
+  ValidationResult r = replay();
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("'R1_open/0' hits object 'T' before grasping it"),
+            std::string::npos)
+      << r.first_violation;
+  robot.arms[0].bodies.back().preshape = robot::HandPreshape::Closed;  // closed: carried T
+  r = replay();
+  EXPECT_TRUE(r.valid) << r.first_violation;
 }
 
 }  // namespace

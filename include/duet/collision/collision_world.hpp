@@ -12,10 +12,15 @@
 
 namespace duet::collision {
 
-/// A removable object held in an arm's hand: it moves with the TCP.
+/// A removable object held in an arm's hand: it moves with the TCP. While an arm carries
+/// something its hand is closed (the robot's Closed preshape bodies), else open.
 struct Attachment {
   ObjectId object = -1;
   Pose tcp_T_object = Pose::Identity();  ///< TCP frame <- object frame (the grasp, inverted)
+  /// The motion lifts the object from where it stood: it may touch the table it stands on, so
+  /// the table is checked against it shrunk by CollisionSettings::attached_tolerance (for the
+  /// lift from the grasp only; carried elsewhere it meets the padded table at its true size).
+  bool lifting = false;
 };
 
 /// Answer for one configuration or motion of one arm.
@@ -27,9 +32,10 @@ struct CheckResult {
 /// How a CollisionWorld decides (extension of the contract; the defaults are what the
 /// two-argument constructor uses).
 struct CollisionSettings {
-  /// A carried object collides only where it penetrates deeper than this (m): it is checked
-  /// with its shape shrunk by this much on every side. So the object standing on the table at
-  /// the moment of grasp, and the lift from there, are not collisions.
+  /// While lifting (Attachment::lifting) a carried object meets the exact table shrunk by this
+  /// much (m) on every side, so the object standing on the table at the moment of grasp, and
+  /// the lift from there, are not collisions. Against everything else, and against the table
+  /// when not lifting, it is checked at its true size.
   double attached_tolerance = 0.002;
   /// Cheap bounding-volume rejection (AABBs, bounding capsules) before FCL's narrow phase and
   /// exact capsule/sphere tests without FCL. False: every pair goes to FCL (for benchmarks).
@@ -39,7 +45,7 @@ struct CollisionSettings {
   /// actions of a step can always run one after the other. armsCollide is unaffected.
   bool other_arm_at_home = true;
   /// Everything an arm can hit (table, cell, fixed and removable objects, the parked arm) is
-  /// inflated by this much (m) for the arm and what it carries; the carried object is checked
+  /// inflated by this much (m) for the arm and what it carries; a lifted object is checked
   /// against the exact table (it stood on it).
   double padding = 0.0025;
   /// certifyMotion reports a contact where the arm (or what it carries) is within this distance

@@ -45,8 +45,9 @@ struct GraspReport {
   bool reachable = false;
   /// Empty when reachable, else the furthest stage any IK branch reached failed:
   /// "no IK", "joint limits", "hand hits the table", "fixed collision" (the grasp
-  /// configuration hits the mount, a fixed object or itself), "pre-grasp unreachable",
-  /// "lift unreachable".
+  /// configuration hits the mount, a fixed object or itself), "open hand hits the object" (the
+  /// hand arrives open: the object is too wide for it), "pre-grasp unreachable" (also: the open
+  /// hand touches the object on the approach), "lift unreachable".
   std::string reason;
   std::string detail;  ///< what exactly failed (extension), for messages
   int candidates = 0;  ///< reachable IK branches of this grasp (extension)
@@ -59,11 +60,12 @@ std::vector<Pose> graspFrames(const scene::Object& object, const GraspSettings& 
 /// Every reachable grasp of `object` by `arm` (all IK branches), in a deterministic order
 /// (grasp index, then IK order). Each joint of the grasp configuration takes, of its 2 pi
 /// equivalents inside the limits, the value nearest the arm's home. A candidate's grasp
-/// configuration has no fixed collision (the object itself ignored), its pregrasp (backed off by
+/// configuration has no fixed collision and the open hand there misses the object, its pregrasp (backed off by
 /// pregrasp_distance along TCP -x) and lift (the lift height up in the world, carrying the
 /// object; with lift height 0 the lift configuration is the grasp configuration)
-/// configurations are on the same IK branch, and the straight joint motions pregrasp->grasp and
-/// grasp->lift follow the Cartesian lines and have no fixed collision. Removable objects hit are
+/// configurations are on the same IK branch, and the straight joint motions pregrasp->grasp (the
+/// open hand missing the object) and grasp->lift (closed, lifting it) follow the Cartesian
+/// lines and have no fixed collision. Removable objects hit are
 /// not checked here: they are the planner's blocking sets. `reports` (when given) gets one entry
 /// per grasp frame, reachable or not.
 std::vector<GraspCandidate> graspCandidates(collision::CollisionWorld& world, ArmId arm,

@@ -21,12 +21,18 @@ struct JointLimits {
   double max_acceleration = 2 * M_PI;
 };
 
+/// Which hand state a collision body belongs to (the robot description's `hand_preshapes`):
+/// the hand is open except while it holds an object (from the grasp to the release).
+enum class HandPreshape { Any, Open, Closed };
+
 /// A collision primitive rigidly attached to a link of an arm (or to the world for the cell).
 struct CollisionBody {
   std::string name;  ///< e.g. "R1_forearm_link/0"
   Shape shape;
   int link = -1;                   ///< index into ArmModel::links; -1: fixed in the world
   Pose origin = Pose::Identity();  ///< link frame <- shape frame (world <- shape when link = -1)
+  /// Any: always there; Open / Closed: only while the hand is open / closed.
+  HandPreshape preshape = HandPreshape::Any;
 };
 
 /// A link moved by an arm: the last joint before it and its offset from that joint's frame.
@@ -34,6 +40,7 @@ struct ArmLink {
   std::string name;
   int joint = -1;                  ///< index into ArmModel::joints; -1: rigid with the arm base
   Pose offset = Pose::Identity();  ///< joint frame (after rotation) <- link frame
+  int parent = -1;                 ///< index into ArmModel::links of its URDF parent; -1: none
 };
 
 /// A revolute joint of an arm's serial chain.
@@ -61,8 +68,12 @@ struct ArmModel {
   int tip = -1;                        ///< index into links of the flange (tip_link)
   Pose tip_to_tcp = Pose::Identity();  ///< flange <- grasp frame (TCP; x = approach, z = wrap axis)
   std::vector<CollisionBody> bodies;   ///< link indices refer to `links`
-  /// Pairs of indices into `bodies` checked for self-collision (adjacent links excluded).
+  /// Pairs of indices into `bodies` checked for self-collision: every pair whose links are
+  /// neither rigidly joined (moved by the same joints) nor URDF parent and child, nor listed in
+  /// self_collision_exclusions, and that can exist together (not one open, one closed).
   std::vector<std::pair<int, int>> self_pairs;
+  /// The description's link pairs never checked against each other (both orders).
+  std::vector<std::pair<std::string, std::string>> self_collision_exclusions;
   /// Indices into RobotModel::cell_bodies this arm's bodies are never checked against
   /// (its own base on the mount).
   std::vector<std::pair<int, int>> cell_exclusions;  ///< (body index, cell body index)

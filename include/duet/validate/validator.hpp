@@ -26,6 +26,8 @@ struct ReplayAction {
   std::optional<ReplayTrajectory> trajectory;  ///< absent in abstract plans
   std::optional<double> grasp_t;
   std::optional<double> release_t;
+  std::optional<double> close_t;  ///< when the hand closes (grasp_t when absent)
+  std::optional<double> open_t;   ///< when it opens again (release_t when absent)
 };
 
 struct ReplayStep {
@@ -50,18 +52,24 @@ ReplayPlan readPlanJson(const std::string& path_or_text);
 /// Parses plan JSON text; `source` names it in messages. @throws duet::Error as readPlanJson.
 ReplayPlan parsePlanJson(const std::string& text, const std::string& source = "<text>");
 
-/// Tolerances of the re-simulation.
+/// Tolerances of the re-simulation (docs/validation.md states the rules they belong to).
 struct ValidationSettings {
-  double sample_period =
-      0.005;  ///< s; every trajectory point and grasp/release time is also a sample
-  /// Joint velocity (finite differences between trajectory points) may exceed the URDF limit by
-  /// this fraction (plus 1e-6 rad/s): rounding in the JSON.
-  double velocity_tolerance = 1e-3;
+  /// No point of any body (nor of a carried object) moves more than this (m) between two
+  /// consecutive samples; every moving body is checked grown by half of it, so a contact
+  /// anywhere between samples is a contact of the grown bodies at a sample (rule C).
+  double sweep_tolerance = 0.002;
+  /// Joint velocity and acceleration (finite differences of the trajectory points) may exceed
+  /// the limits by this fraction (plus 1e-6): rounding in the JSON.
+  double limit_tolerance = 1e-3;
   double position_tolerance = 1e-6;  ///< rad beyond the joint limits
-  /// A carried object is checked shrunk by this much on every side (m): it may touch or
-  /// penetrate the table by up to this at pick-up (the object stands on it when grasped), and
-  /// anything else by as much. The planner's CollisionWorld uses the same 2 mm.
+  /// Within this distance (m) of where it stood, a carried object is being lifted off the
+  /// table: there it is checked against the table shrunk by carried_tolerance (rule C4).
+  double stand_tolerance = 0.005;
   double carried_tolerance = 0.002;
+  /// At grasp_t the TCP lies within this (m) of the object's axis (or listed grasp) (rule G).
+  double grasp_tolerance = 0.005;
+  /// ... and, for a listed grasp, within this angle (rad) of its orientation.
+  double grasp_angle_tolerance = 0.1;
   /// A trajectory must start within this (rad, per joint) of where its arm is.
   double continuity_tolerance = 1e-3;
 };
@@ -81,17 +89,43 @@ struct ValidationResult {
   std::string summary() const;
 };
 
-/// Re-simulates `plan` on `scene` with `robot` in time (own forward kinematics on the model's
-/// chains, FCL directly; no planning code): each arm follows its trajectories, interpolated
-/// linearly between points (home before its first, holding its last point after), each removed
-/// object disappears at its release_t, a grasped object moves with the hand from grasp_t (its
-/// tcp_T_object taken from the object's pose and the TCP pose at grasp_t). Checks: joint names
-/// match the model, points are time-ordered, joint position and velocity limits, continuity
-/// between an arm's trajectories; at every sample no arm or carried object hits the table, the
-/// cell, a fixed object, itself (the model's self pairs), the other arm or its carried object,
-/// or a present object other than the one of its current action or the one it holds; every
-/// object is acted on at most once, removals remove non-targets, each target is grasped (by its
-/// assigned arm if any) and still held at the end, and no arm acts after grasping its target.
+/// Re-simulates `plan` on `scene` with `robot` in time, with its own forward kinematics over the
+/// model's chains and FCL directly (no planning, collision-world, grasp or execution code), and
+/// checks these rules literally (docs/validation.md has them with their reasons):
+///
+/// Replay. Each arm is at home before its first trajectory, follows its trajectories linearly
+/// interpolated between points and holds its last point after it. Its hand is open but from an
+/// action's close_t (grasp_t) to its open_t (release_t; a held target keeps it closed): only
+/// the bodies of the current preshape exist. An object is carried from grasp_t (its pose in
+/// the hand from the TCP pose then) to release_t, after which a removed object is gone.
+///
+/// S (structure): joint names match the model; point times increase; grasp_t, release_t,
+///   close_t, open_t lie in their trajectory and in order; removals remove non-targets, grasps
+///   grasp targets; every object is acted on at most once; no arm acts after grasping its
+///   target; each target is held at the end by its assigned arm if any.
+/// K (kinematics): positions within the limits; velocities (differences of consecutive points)
+///   and accelerations (differences of those velocities, the arm at rest before and after each
+///   trajectory) within the URDF's and the description's limits; each trajectory starts where
+///   its arm is.
+/// G (grasp): at grasp_t the TCP is on a grasp of the object: within grasp_tolerance (and the
+///   angle) of a grasp the scene lists for it, else within grasp_tolerance of its axis (a
+///   cylinder's or capsule's, a box's most vertical one, a sphere's centre) inside its extent.
+/// C (collision), at every sample, all bodies at their true size (moving ones grown by
+///   sweep_tolerance / 2), no exemption beyond those listed:
+///   C1 an arm's bodies vs the cell (but the cell bodies its description excludes: its base on
+///      the mount), the table, fixed objects and every present removable object, its own
+///      action's object included until grasp_t;
+///   C2 an arm's bodies vs each other, every pair whose links are neither rigidly joined (moved
+///      by the same joints) nor URDF parent and child, nor listed in self_collision_exclusions;
+///   C3 the arms, and what they carry, vs each other;
+///   C4 a carried object vs the cell, fixed and present objects, its arm's bodies that are not
+///      rigid with the hand, and the table; within stand_tolerance of where it stood it is
+///      checked against the table shrunk by carried_tolerance (it is lifted off it).
+/// Sampling: every trajectory point and event time is a sample, and each interval between
+/// points is split so that no body point moves more than sweep_tolerance (bound: per joint,
+/// its travel times the farthest distance of a body point beyond it along the chain).
+/// The fingers' closing sweep at close_t is not replayed (the plan has no closing duration):
+/// it lies within 2.3 mm of the two preshapes' union, under the planners' 2.5 mm padding.
 /// A no_solution plan is valid with a note. @throws duet::Error when the plan does not fit the
 /// scene (unknown object names) or has no trajectories (an abstract plan).
 ValidationResult validatePlan(const robot::RobotModel& robot, const scene::Scene& scene,
