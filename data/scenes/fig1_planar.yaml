@@ -3,7 +3,7 @@
 # Laid out by scripts/design_scene.py (search fig1_planar, seed 7); score 0.0 against the paper's narrative.
 name: fig1_planar
 robot: planar_dual
-seed: 1
+seed: 2  # with seed 1 the roadmap gives R1 a way to O1 only past O4 and O6 (docs/experiments.md)
 objects:
   - {id: O1, shape: box, size: [0.05, 0.05, 0.05], xyz: [0.616, -0.093, 0.03]}
   - {id: O2, shape: box, size: [0.05, 0.05, 0.05], xyz: [0.498, 0.112, 0.03]}
