@@ -8,3 +8,6 @@ add_test(NAME cli.soak COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak.sh 24 "mc
 set_tests_properties(cli.soak PROPERTIES TIMEOUT 900
   ENVIRONMENT "DUET=$<TARGET_FILE:duet_cli>;SOAK_DIR=${PROJECT_BINARY_DIR}/soak")
 add_test(NAME cli.experiments COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiments_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
+# Mutations of a real plan, one per validator rule: each must fail validation.
+add_test(NAME cli.mutations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.mutations PROPERTIES TIMEOUT 300)
