@@ -191,6 +191,7 @@ struct ArmData {
   Pose joint_T_tcp = Pose::Identity();  // the tip joint's frame <- TCP
   std::vector<Body> bodies;
   std::vector<char> holds;          // body rigid with the hand: never checked vs the carried object
+  std::vector<char> closed_only;    // a body of the closed preshape (what carrying adds, too)
   std::vector<char> cell_excluded;  // bodies x cells
   std::vector<std::pair<int, int>> self_pairs;
   JointVector sample;                // checkMotion scratch
@@ -334,18 +335,19 @@ struct CollisionWorld::Impl {
       return c == table ? std::string("table") : "cell body '" + cells[c].name + "'";
     };
     const bool bp = settings.broad_phase;  // group boxes are broad phase too
+    // Without `bodies`, of the arm's bodies only those carrying adds (the closed hand's).
+    const auto skip = [&](int i) { return !bodies && !d.closed_only[static_cast<std::size_t>(i)]; };
     for (const auto& g : d.groups) {
-      if (!bodies) break;
       for (int c = 0; c < n_cells; ++c) {
         if (bp && !g.box.overlaps(cells[c].box)) continue;
         for (int i : g.members)
-          if (!d.cell_excluded[i * n_cells + c] && collide(d.bodies[i], cells[c]))
+          if (!skip(i) && !d.cell_excluded[i * n_cells + c] && collide(d.bodies[i], cells[c]))
             return describe("'" + d.bodies[i].name + "' vs " + cellName(c));
       }
       for (const Body& f : fixed) {
         if (bp && !g.box.overlaps(f.box)) continue;
         for (int i : g.members)
-          if (collide(d.bodies[i], f))
+          if (!skip(i) && collide(d.bodies[i], f))
             return describe("'" + d.bodies[i].name + "' vs fixed object '" + f.name + "'");
       }
     }
@@ -357,10 +359,9 @@ struct CollisionWorld::Impl {
         return nullptr;
       };
       for (const auto& g : d.groups) {
-        if (!bodies) break;
         if (bp && !g.box.overlaps(d.parked_box)) continue;
         for (int i : g.members)
-          if (const Body* p = parkedHit(d.bodies[i]))
+          if (const Body* p = skip(i) ? nullptr : parkedHit(d.bodies[i]))
             return describe("'" + d.bodies[i].name + "' vs the other arm at home ('" + p->name +
                             "')");
       }
@@ -369,11 +370,10 @@ struct CollisionWorld::Impl {
           return describe("carried object vs the other arm at home ('" + p->name + "')");
     }
     for (const auto& sg : d.self_groups) {
-      if (!bodies) break;
       const Body& x = d.bodies[sg.i];
       if (bp && !x.box.overlaps(d.groups[sg.group].box)) continue;
       for (int j : sg.js)
-        if (collide(x, d.bodies[j]))
+        if (!(skip(sg.i) && skip(j)) && collide(x, d.bodies[j]))
           return describe("self '" + x.name + "' vs '" + d.bodies[j].name + "'");
     }
     if (d.carried) {
@@ -398,10 +398,12 @@ struct CollisionWorld::Impl {
       const Body& obj = removable[o];
       if (settings.broad_phase && !d.box.overlaps(obj.box)) continue;
       bool hit = d.carried && collide(*d.carried, obj);
-      for (std::size_t g = 0; bodies && !hit && g < d.groups.size(); ++g) {
+      for (std::size_t g = 0; !hit && g < d.groups.size(); ++g) {
         if (settings.broad_phase && !d.groups[g].box.overlaps(obj.box)) continue;
         for (int i : d.groups[g].members)
-          if ((hit = collide(d.bodies[i], obj))) break;
+          if ((bodies || d.closed_only[static_cast<std::size_t>(i)]) &&
+              (hit = collide(d.bodies[i], obj)))
+            break;
       }
       if (hit) hits.set(o);
     }
@@ -892,6 +894,7 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
       // The hand: every link the last joint moves rigidly (the flange, palm, fingers, TCP).
       const int joint = model.links[b.link].joint;
       d.holds.push_back(model.dof() > 0 && joint == model.dof() - 1);
+      d.closed_only.push_back(b.preshape == robot::HandPreshape::Closed);
     }
     d.cell_excluded.assign(static_cast<std::size_t>(n_bodies) * n_cells, 0);
     const auto in_model = [&](int i) {

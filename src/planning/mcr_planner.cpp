@@ -448,6 +448,10 @@ struct McrPlanner::Impl {
       const std::uint64_t type = typeOf(token);
       const int c = candOf(token), i = vertOf(token);
       const double res = impl.settings.roadmap_resolution;
+      // The motions beside the object (to the pre-grasp, the approach, the lift and from it)
+      // pass close to it and its neighbours: sampled 4 times finer, their labels are seldom
+      // contradicted by certification (which costs a search).
+      const double near = 0.25 * res;
       PlanningWorld& w = impl.world;
       const auto apply = [&](const collision::CheckResult& r, std::uint8_t& state, ObjectSet& l) {
         state = r.fixed_collision ? kInvalid : kValid;
@@ -467,22 +471,22 @@ struct McrPlanner::Impl {
       switch (type) {
         case kPreConn: {
           Conn& conn = cc.pre_conns[static_cast<std::size_t>(i)];
-          return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp, res,
+          return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp, near,
                                      nullptr, true),
                        conn.state, conn.label) &&
                  !touchesOwn(label);
         }
         case kApproach:
-          return apply(w.checkMotion(arm, g.pregrasp, g.grasp, res, nullptr, true),
+          return apply(w.checkMotion(arm, g.pregrasp, g.grasp, near, nullptr, true),
                        cc.approach_state, cc.approach_label) &&
                  !touchesOwn(label);
         case kLiftEdge:
-          return apply(w.checkMotion(arm, g.grasp, g.lift, res, &cc.cand.lifting, true),
+          return apply(w.checkMotion(arm, g.grasp, g.lift, near, &cc.cand.lifting, true),
                        cc.lift_state, cc.lift_label);
         case kLiftConn: {
           Conn& conn = cc.lift_conns[static_cast<std::size_t>(i)];
           return apply(
-              w.checkMotion(arm, g.lift, rm.q[static_cast<std::size_t>(conn.v)], res, att, true),
+              w.checkMotion(arm, g.lift, rm.q[static_cast<std::size_t>(conn.v)], near, att, true),
               conn.state, conn.label);
         }
         case kCarry: {

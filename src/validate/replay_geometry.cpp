@@ -44,17 +44,62 @@ Geom::Geom(std::string n, const Shape& s, double grow, const Pose& pose)
     : name(std::move(n)),
       shape(makeShape(s, grow)),
       object(std::make_unique<fcl::CollisionObjectd>(shape)) {
+  if (s.type == ShapeType::Capsule || s.type == ShapeType::Sphere) {
+    swept_sphere = true;
+    radius = std::max(1e-4, s.dims.x() + grow);
+    half_length = s.type == ShapeType::Capsule ? 0.5 * s.dims.y() : 0.0;
+  }
   place(pose);
 }
 
 void Geom::place(const Pose& pose) {
   object->setTransform(pose.rotation(), pose.translation());
   object->computeAABB();
+  if (swept_sphere) {
+    const Eigen::Vector3d axis = pose.linear().col(2) * half_length;  // a capsule's axis is z
+    a = pose.translation() - axis;
+    b = pose.translation() + axis;
+  }
+}
+
+double segmentDistanceSquared(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+  // Closest points p0 + s d1, q0 + t d2 with s, t in [0, 1]: the unconstrained minimum clamped,
+  // then each parameter re-solved for the other's clamped value.
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double eps = 1e-18;
+  double s = 0.0, t = 0.0;
+  if (a <= eps && e <= eps) return r.squaredNorm();
+  if (a <= eps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= eps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
 }
 
 bool touch(const Geom& a, const Geom& b, std::uint64_t& pair_checks) {
   if (!a.object->getAABB().overlap(b.object->getAABB())) return false;
   ++pair_checks;
+  if (a.swept_sphere && b.swept_sphere) {
+    const double rr = a.radius + b.radius;
+    return segmentDistanceSquared(a.a, a.b, b.a, b.b) <= rr * rr;
+  }
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::collide(a.object.get(), b.object.get(), request, result);
@@ -109,6 +154,38 @@ std::vector<double> leverBounds(const robot::ArmModel& arm, double carried_reach
           std::max(lever[static_cast<std::size_t>(j)], chain(j, tip.joint) + beyond);
   }
   return lever;
+}
+
+std::vector<double> axisDistances(const robot::ArmModel& arm, const JointVector& q,
+                                  const Pose& tcp_T_object, double object_radius) {
+  std::vector<Pose> links;
+  linkPoses(arm, q, links);
+  // Joint frames again (linkPoses keeps only the links'): origin and axis of each joint.
+  std::vector<Eigen::Vector3d> origin, axis;
+  Pose current = arm.base_pose;
+  for (std::size_t j = 0; j < arm.joints.size(); ++j) {
+    current = current * arm.joints[j].origin;
+    current.rotate(
+        Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], arm.joints[j].axis.normalized()));
+    origin.push_back(current.translation());
+    axis.push_back(current.linear() * arm.joints[j].axis.normalized());
+  }
+  std::vector<double> out(arm.joints.size(), 0.0);
+  const auto reach = [&](const Eigen::Vector3d& centre, double radius, int last_joint) {
+    for (int j = 0; j <= last_joint; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      out[jj] = std::max(out[jj], (centre - origin[jj]).cross(axis[jj]).norm() + radius);
+    }
+  };
+  for (const auto& body : arm.bodies) {
+    const auto& link = arm.links[static_cast<std::size_t>(body.link)];
+    reach((links[static_cast<std::size_t>(body.link)] * body.origin).translation(),
+          boundingRadius(body.shape), link.joint);
+  }
+  if (object_radius >= 0.0 && arm.tip >= 0)
+    reach((tcpOf(arm, links) * tcp_T_object).translation(), object_radius,
+          arm.links[static_cast<std::size_t>(arm.tip)].joint);
+  return out;
 }
 
 std::vector<std::pair<int, int>> selfPairs(const robot::ArmModel& arm) {

@@ -21,15 +21,24 @@ std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Shape& s, double grow);
 /// Radius of a sphere around the shape's centre that contains it.
 double boundingRadius(const Shape& s);
 
-/// One collision shape placed in the world.
+/// One collision shape placed in the world. Spheres and capsules also keep their segment (a
+/// point for a sphere) and radius: two of them touch exactly when the segments come closer
+/// than the radii's sum.
 struct Geom {
   std::string name;
   std::shared_ptr<fcl::CollisionGeometryd> shape;
   std::unique_ptr<fcl::CollisionObjectd> object;
+  bool swept_sphere = false;  ///< a sphere or capsule
+  double radius = 0.0, half_length = 0.0;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  ///< segment, placed
 
   Geom(std::string n, const Shape& s, double grow, const Pose& pose = Pose::Identity());
   void place(const Pose& pose);
 };
+
+/// Squared distance between the segments p0-p1 and q0-q1.
+double segmentDistanceSquared(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
 
 /// True when the two placed shapes touch; counts narrow-phase tests in `pair_checks`.
 bool touch(const Geom& a, const Geom& b, std::uint64_t& pair_checks);
@@ -46,6 +55,12 @@ Pose tcpOf(const robot::ArmModel& arm, const std::vector<Pose>& links);
 /// the chain from joint j's origin, summed (triangle inequality), plus each body's offset and
 /// bounding radius.
 std::vector<double> leverBounds(const robot::ArmModel& arm, double carried_reach);
+
+/// Per joint j at configuration q, the farthest from joint j's axis that a point of a body j
+/// moves lies (each body bounded by a sphere about its origin), an object held at `tcp_T_object`
+/// with bounding radius `object_radius` included.
+std::vector<double> axisDistances(const robot::ArmModel& arm, const JointVector& q,
+                                  const Pose& tcp_T_object, double object_radius);
 
 /// The pairs of body indices of `arm` that rule C2 checks: links neither rigidly joined nor
 /// parent and child, nor excluded by the description; never an open and a closed body.

@@ -463,16 +463,19 @@ class Replayer {
   }
 
   /// The sample times: every point and event, each interval split so that no body point (nor a
-  /// carried object) moves more than sweep_tolerance within it.
+  /// carried object) moves more than sweep_tolerance within it. Over an interval from q with
+  /// travel dq, a point r_j(q) from joint j's axis stays within r_j(q) + sum_k>j |dq_k| L_k of
+  /// it (L: leverBounds), so it moves at most sum_j |dq_j| (r_j(q) + sum_k>j |dq_k| L_k).
   std::vector<double> sampleTimes(double end) const {
     std::vector<double> times{0.0, end};
     for (int a = 0; a < kNumArms; ++a) {
       const auto& arm = robot_.arms[a];
+      const auto dof = static_cast<std::size_t>(arm.dof());
       for (const ArmAction& act : actions_[a]) {
-        const auto& obj = scene_.objects[static_cast<std::size_t>(act.object)];
-        const std::vector<double> lever =
-            detail::leverBounds(arm, act.tcp_T_object.translation().norm() +
-                                         detail::boundingRadius(obj.shape));
+        const double object_radius =
+            detail::boundingRadius(scene_.objects[static_cast<std::size_t>(act.object)].shape);
+        const std::vector<double> lever = detail::leverBounds(
+            arm, act.tcp_T_object.translation().norm() + object_radius);
         const ReplayTrajectory& tr = *act.traj;
         for (double e : {act.grasp_t, act.close_t}) times.push_back(e);
         for (const auto& e : {act.release_t, act.open_t})
@@ -480,9 +483,15 @@ class Replayer {
         for (std::size_t k = 0; k < tr.t.size(); ++k) {
           times.push_back(tr.t[k]);
           if (k + 1 == tr.t.size()) break;
-          double travel = 0.0;
-          for (int j = 0; j < arm.dof(); ++j)
-            travel += std::abs(tr.q[k + 1][j] - tr.q[k][j]) * lever[static_cast<std::size_t>(j)];
+          const std::vector<double> r =
+              detail::axisDistances(arm, tr.q[k], act.tcp_T_object, object_radius);
+          double travel = 0.0, beyond = 0.0;  // beyond: sum over later joints of |dq| L
+          for (std::size_t j = dof; j-- > 0;) {
+            const double dq = std::abs(tr.q[k + 1][static_cast<Eigen::Index>(j)] -
+                                       tr.q[k][static_cast<Eigen::Index>(j)]);
+            travel += dq * (r[j] + beyond);
+            beyond += dq * lever[j];
+          }
           const double pieces = std::ceil(travel / settings_.sweep_tolerance);
           DUET_THROW_UNLESS(times.size() + pieces < 5e7,
                             plan_.source + ": the plan moves too far to replay");
