@@ -449,9 +449,9 @@ struct McrPlanner::Impl {
       const int c = candOf(token), i = vertOf(token);
       const double res = impl.settings.roadmap_resolution;
       // The motions beside the object (to the pre-grasp, the approach, the lift and from it)
-      // pass close to it and its neighbours: sampled 4 times finer, their labels are seldom
+      // pass close to it and its neighbours: sampled twice as finely, their labels are seldom
       // contradicted by certification (which costs a search).
-      const double near = 0.25 * res;
+      const double near = 0.5 * res;
       PlanningWorld& w = impl.world;
       const auto apply = [&](const collision::CheckResult& r, std::uint8_t& state, ObjectSet& l) {
         state = r.fixed_collision ? kInvalid : kValid;
