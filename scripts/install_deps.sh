@@ -7,6 +7,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev graphviz
+  python3-numpy python3-yaml python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do
