@@ -1,0 +1,377 @@
+#!/usr/bin/python3
+"""Independent re-simulation checker of Duet plans (issue 11): own URDF reading, forward
+kinematics and geometry; shares no code with Duet.
+
+usage: resim.py SCENE.yaml PLAN.json [--robot-dir data/robots] [--dt 0.002] [--json OUT|-]
+       [--threshold 0.001] [--worst 5]
+Exit 0: no finding breaks rules (a)-(d); 1: some does; 2: bad input.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import resim_geometry as geo  # noqa: E402
+import resim_model as model  # noqa: E402
+from resim_checks import check_grasps, check_limits  # noqa: E402
+
+OWN_MIN_DEPTH = 1e-6          # (a): any overlap; below a micrometre is float noise
+APPROACH_RADIUS = 0.09        # (a): TCP within this of its grasp-time position = approach
+TABLE_EXEMPT = 1e-3           # carried object vs table while within this of where it stood
+CHUNK = 4000                  # pair instances per narrow-phase batch
+
+
+class Entity:
+    """A body over time: poses (T,4,4) or (1,4,4) when static; exists (T,) bool."""
+
+    def __init__(self, name, body, poses, exists, arm=None, link=None, obj=None):
+        self.name, self.body, self.poses, self.exists = name, body, poses, exists
+        self.arm, self.link, self.obj = arm, link, obj
+
+    @property
+    def moving(self):
+        return self.poses.shape[0] > 1
+
+    def at(self, idx):
+        return self.poses[idx] if self.moving else np.broadcast_to(self.poses[0], (len(idx), 4, 4))
+
+    def centres(self):
+        return self.poses[:, :3, 3]
+
+
+class Replay:
+    def __init__(self, scene, actions, dt):
+        self.scene, self.actions, self.robot = scene, actions, scene.robot
+        events = []
+        for a in actions:
+            events += [a.times[-1], a.grasp_t, a.close_t]
+            events += [v for v in (a.release_t, a.open_t) if v is not None]
+        t_end = max(events) if events else 0.0
+        self.t_end = t_end
+        self.times = np.unique(np.concatenate([np.arange(0.0, t_end + dt / 2, dt), events]))
+        T = len(self.times)
+        self.q = {}
+        joint_values = {}
+        for arm in self.robot.arms.values():
+            kt, kq, _ = model.arm_timeline(arm, actions)
+            self.q[arm.name] = model.interpolate(kt, kq, arm.home, self.times)
+            for i, j in enumerate(arm.joints):
+                joint_values[j.name] = self.q[arm.name][:, i]
+        self.link_poses = self.robot.forward(joint_values, T)
+        self.tcp = {a.name: self.link_poses[a.tcp_link] for a in self.robot.arms.values()}
+        self.hand_closed = {a.name: np.zeros(T, bool) for a in self.robot.arms.values()}
+        for a in actions:
+            end = a.open_t if a.open_t is not None else math.inf
+            self.hand_closed[a.arm] |= (self.times >= a.close_t) & (self.times < end)
+        self._robot_entities()
+        self._object_entities()
+
+    def index_of(self, t):
+        return int(np.argmin(np.abs(self.times - t)))
+
+    def _robot_entities(self):
+        T = len(self.times)
+        self.entities = []
+        for b in self.robot.bodies:
+            exists = np.ones(T, bool)
+            arm = self.robot.arms.get(b.arm)
+            if arm is not None and b.link in (arm.open_link, arm.closed_link):
+                closed = self.hand_closed[arm.name]
+                exists = ~closed if b.link == arm.open_link else closed.copy()
+            link_pose = self.link_poses[b.link]
+            moving = self.robot.group_of[b.link] is not None
+            poses = link_pose @ b.local if moving else (link_pose[:1] @ b.local)
+            self.entities.append(Entity(b.name, b, poses, exists, arm=b.arm, link=b.link))
+
+    def _object_entities(self):
+        T = len(self.times)
+        self.carrier = {}         # object id -> (T,) arm name or ''
+        self.objects = {}
+        for o in self.scene.objects:
+            exists = np.ones(T, bool)
+            carrier = np.full(T, "", dtype=object)
+            poses = o.pose[None]
+            act = next((a for a in self.actions if a.object == o.id), None)
+            if act is not None:
+                gi = self.index_of(act.grasp_t)
+                in_hand = model.invert(self.tcp[act.arm][gi]) @ o.pose
+                carried = self.times >= act.grasp_t
+                if act.release_t is not None:
+                    exists &= self.times < act.release_t
+                    carried &= exists
+                poses = np.tile(o.pose, (T, 1, 1))
+                poses[carried] = self.tcp[act.arm][carried] @ in_hand
+                carrier[carried] = act.arm
+            e = Entity(o.id, o.body, poses, exists, obj=o)
+            self.entities.append(e)
+            self.objects[o.id] = e
+            self.carrier[o.id] = carrier
+
+    def body_step_bound(self):
+        """Largest movement of any point of an arm body between two consecutive samples (m)."""
+        worst = 0.0
+        for e in self.entities:
+            if e.arm is None or not e.moving or len(self.times) < 2:
+                continue
+            dc = np.linalg.norm(np.diff(e.centres(), axis=0), axis=1)
+            r = e.poses[:, :3, :3]
+            rel = np.einsum("nji,njk->nik", r[:-1], r[1:])
+            ang = np.arccos(np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1))
+            worst = max(worst, float(np.max(dc + ang * e.body.bound_radius)))
+        return worst
+
+
+def build_pairs(rep):
+    """(entity_a, entity_b, category, mask (T,)) for every pair and time the rules check."""
+    robot, T = rep.robot, len(rep.times)
+    table = robot.table_link
+    arm_bodies = [e for e in rep.entities if e.arm is not None]
+    cell_bodies = [e for e in rep.entities if e.obj is None and e.arm is None]
+    objects = [e for e in rep.entities if e.obj is not None]
+    pairs = []
+    for i, a in enumerate(arm_bodies):
+        arm = robot.arms[a.arm]
+        for c in cell_bodies:
+            if not a.moving:
+                continue
+            mount = robot.parent_joint.get(arm.base_link)
+            if a.link == arm.base_link and mount is not None and c.link == mount.parent:
+                continue
+            pairs.append((a, c, "arm-cell", a.exists & c.exists))
+        for b in arm_bodies[i + 1:]:
+            if not (a.moving or b.moving):
+                continue
+            if a.arm != b.arm:
+                pairs.append((a, b, "arm-arm", a.exists & b.exists))
+            elif not robot.adjacent(a.link, b.link) and frozenset((a.link, b.link)) not in arm.exclusions:
+                pairs.append((a, b, "self", a.exists & b.exists))
+        for o in objects:
+            base = a.exists & o.exists
+            carrier = rep.carrier[o.name]
+            own = np.zeros(T, bool)
+            for act in rep.actions:
+                if act.arm == a.arm and act.object == o.name:
+                    own |= (rep.times >= act.start_t) & (rep.times < act.grasp_t)
+            exempt = (carrier == a.arm) & (a.link in arm.hand_links)
+            static = (carrier == "") & (not a.moving)
+            pairs.append((a, o, "own", base & own))
+            pairs.append((a, o, "arm-object", base & ~own & ~exempt & ~static))
+    for i, o in enumerate(objects):
+        held = rep.carrier[o.name] != ""
+        if not held.any():
+            continue
+        for c in cell_bodies:
+            mask = o.exists & held
+            if c.link == table:
+                moved = displacement(o) > TABLE_EXEMPT
+                mask = mask & moved
+            pairs.append((o, c, "carried", mask))
+        for p in objects:
+            if p is o:
+                continue
+            other_held = rep.carrier[p.name] != ""
+            if other_held.any() and objects.index(p) < i:
+                continue            # a pair of two carried objects is listed once
+            pairs.append((o, p, "carried", o.exists & p.exists & (held | other_held)))
+    return [p for p in pairs if p[3].any()]
+
+
+def displacement(entity):
+    """(T,) largest movement of the entity's bounding box corners from its first pose."""
+    d = entity.body.dims
+    kind = entity.body.kind
+    half = d if kind == geo.BOX else (np.array([d[0], d[0], d[1]]) if kind == geo.CYL else
+                                      np.array([d[0], d[0], d[0] + d[1]]))
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
+    p0 = corners @ entity.poses[0, :3, :3].T + entity.poses[0, :3, 3]
+    pt = np.einsum("tij,cj->tci", entity.poses[:, :3, :3], corners) + entity.poses[:, None, :3, 3]
+    return np.linalg.norm(pt - p0[None], axis=2).max(axis=1)
+
+
+def narrow_phase(rep, pairs, threshold):
+    """Instances (pair index, time index, depth) with depth above each category's floor."""
+    inst_pair, inst_t = [], []
+    for k, (a, b, cat, mask) in enumerate(pairs):
+        idx = np.nonzero(mask)[0]
+        ca = a.centres()[idx] if a.moving else a.poses[0, :3, 3][None]
+        cb = b.centres()[idx] if b.moving else b.poses[0, :3, 3][None]
+        near = np.linalg.norm(ca - cb, axis=-1) <= a.body.bound_radius + b.body.bound_radius
+        idx = idx[np.broadcast_to(near, idx.shape)]
+        inst_pair.append(np.full(len(idx), k))
+        inst_t.append(idx)
+    inst_pair = np.concatenate(inst_pair) if inst_pair else np.zeros(0, int)
+    inst_t = np.concatenate(inst_t) if inst_t else np.zeros(0, int)
+    depth = np.full(len(inst_pair), -np.inf)
+    for lo in range(0, len(inst_pair), CHUNK):
+        sl = slice(lo, lo + CHUNK)
+        ps, ts = inst_pair[sl], inst_t[sl]
+        floors = np.array([0.0 if pairs[p][2] == "own" else threshold for p in ps])
+        pose_a = np.empty((len(ps), 4, 4))
+        pose_b = np.empty((len(ps), 4, 4))
+        for p in np.unique(ps):
+            m = ps == p
+            a, b = pairs[p][0], pairs[p][1]
+            pose_a[m] = a.at(ts[m])
+            pose_b[m] = b.at(ts[m])
+        ea = [pairs[p][0].body for p in ps]
+        eb = [pairs[p][1].body for p in ps]
+        args = dict(kind_a=np.array([e.kind for e in ea]), dims_a=np.array([e.dims for e in ea]),
+                    pose_a=pose_a, big_a=np.array([e.big for e in ea]),
+                    kind_b=np.array([e.kind for e in eb]), dims_b=np.array([e.dims for e in eb]),
+                    pose_b=pose_b, big_b=np.array([e.big for e in eb]))
+        for floor in np.unique(floors):
+            m = floors == floor
+            sub = {k: v[m] for k, v in args.items()}
+            depth[np.nonzero(m)[0] + lo] = geo.pair_depth(floor=floor, **sub)
+    return inst_pair, inst_t, depth
+
+
+def own_findings(rep, pairs, inst_pair, inst_t, depth):
+    out = []
+    for p, ti, d in zip(inst_pair, inst_t, depth):
+        a, o, cat, _ = pairs[p]
+        if cat != "own" or d <= OWN_MIN_DEPTH:
+            continue
+        t = rep.times[ti]
+        act = next(x for x in rep.actions if x.arm == a.arm and x.object == o.name
+                   and x.start_t <= t < x.grasp_t)
+        gi = rep.index_of(act.grasp_t)
+        tcp = rep.tcp[a.arm]
+        dist = float(np.linalg.norm(tcp[ti, :3, 3] - tcp[gi, :3, 3]))
+        out.append(dict(rule="own", segment="approach" if dist <= APPROACH_RADIUS else "elsewhere",
+                        arm=a.arm, body=a.name, object=o.name, step=act.step, depth=float(d),
+                        t=float(t), before_grasp=float(act.grasp_t - t), tcp_to_grasp=dist,
+                        hand="closed" if rep.hand_closed[a.arm][ti] else "open"))
+    return out
+
+
+def other_findings(rep, pairs, inst_pair, inst_t, depth, threshold):
+    out = []
+    for p, ti, d in zip(inst_pair, inst_t, depth):
+        a, b, cat, _ = pairs[p]
+        if cat == "own" or d <= threshold:
+            continue
+        out.append(dict(rule=cat, a=a.name, b=b.name, depth=float(d), t=float(rep.times[ti])))
+    return out
+
+
+def worst_per_key(findings, key, n):
+    best = {}
+    counts = {}
+    for f in findings:
+        k = key(f)
+        counts[k] = counts.get(k, 0) + 1
+        if k not in best or f["depth"] > best[k]["depth"]:
+            best[k] = f
+    ranked = sorted(best.values(), key=lambda f: -f["depth"])[:n]
+    return [(f, counts[key(f)]) for f in ranked]
+
+
+def report(rep, own, other, limits, grasps, threshold, worst, elapsed):
+    lines = []
+    for seg in ("elsewhere", "approach"):
+        sel = [f for f in own if f["segment"] == seg]
+        for f, n in worst_per_key(sel, lambda f: (f["step"], f["arm"], f["body"]), worst):
+            lines.append(f"OWN-OBJECT {seg}: {f['arm']} {f['body']} {f['depth'] * 1e3:.1f} mm inside "
+                         f"{f['object']} at t={f['t']:.3f} s ({f['before_grasp']:.3f} s before grasp_t), "
+                         f"TCP {f['tcp_to_grasp'] * 1e3:.0f} mm from grasp pose, hand {f['hand']} "
+                         f"[step {f['step']}, {n} samples]")
+    for f, n in worst_per_key(other, lambda f: (f["rule"], f["a"], f["b"]), worst):
+        lines.append(f"PENETRATION {f['rule']}: {f['a']} / {f['b']} {f['depth'] * 1e3:.1f} mm at "
+                     f"t={f['t']:.3f} s [{n} samples]")
+    for f in sorted(limits, key=lambda f: -f["excess"])[:worst]:
+        lines.append(f"LIMIT {f['kind']}: {f['arm']} step {f['step']} {f['joint']} {f['value']:.4g} "
+                     f"beyond {f['limit']:.4g} at t={f['t']:.3f} s")
+    for g in grasps:
+        flag = "  > 5 mm" if g["flag"] else ""
+        lines.append(f"GRASP: {g['arm']} step {g['step']} {g['object']} at grasp_t={g['t']:.3f} s: "
+                     f"TCP {g['distance'] * 1e3:.1f} mm from its {g['reference']}{flag}")
+    summary = summarise(own, other, limits, grasps, threshold)
+    summary["samples"] = len(rep.times)
+    summary["plan_seconds"] = rep.t_end
+    summary["check_seconds"] = round(elapsed, 2)
+    summary["max_body_step_mm"] = round(rep.body_step_bound() * 1e3, 3)
+    summary["sampling_eps_mm"] = geo.EPS * 1e3
+    return lines, summary
+
+
+def summarise(own, other, limits, grasps, threshold):
+    def worst_depth(fs):
+        return max((f["depth"] for f in fs), default=0.0)
+
+    s = {"threshold_mm": threshold * 1e3}
+    for seg in ("approach", "elsewhere"):
+        sel = [f for f in own if f["segment"] == seg]
+        s[f"own_{seg}_samples"] = len(sel)
+        s[f"own_{seg}_actions"] = len({(f["step"], f["arm"]) for f in sel})
+        s[f"own_{seg}_worst_mm"] = round(worst_depth(sel) * 1e3, 2)
+    s["own_actions"] = len({(f["step"], f["arm"]) for f in own})
+    for cat in ("arm-cell", "arm-object", "arm-arm", "self", "carried"):
+        sel = [f for f in other if f["rule"] == cat]
+        s[f"{cat}_samples"] = len(sel)
+        s[f"{cat}_worst_mm"] = round(worst_depth(sel) * 1e3, 2)
+    s["other_samples"] = len(other)
+    s["other_worst_mm"] = round(worst_depth(other) * 1e3, 2)
+    s["limit_findings"] = len(limits)
+    s["limit_kinds"] = sorted({f["kind"] for f in limits})
+    s["grasp_flags"] = sum(g["flag"] for g in grasps)
+    s["grasp_worst_mm"] = round(max((g["distance"] for g in grasps), default=0.0) * 1e3, 2)
+    s["valid"] = not (own or other or limits or s["grasp_flags"])
+    return s
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("scene")
+    ap.add_argument("plan")
+    ap.add_argument("--robot-dir", default=None)
+    ap.add_argument("--dt", type=float, default=0.002)
+    ap.add_argument("--threshold", type=float, default=1e-3, help="rule (b) depth threshold, m")
+    ap.add_argument("--json", nargs="?", const="-", default=None, help="summary JSON to OUT (default stdout)")
+    ap.add_argument("--worst", type=int, default=5, help="findings printed per category")
+    args = ap.parse_args(argv)
+    robot_dir = args.robot_dir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "robots")
+    start = time.time()
+    try:
+        if not (args.dt > 0 and math.isfinite(args.dt)):
+            raise model.InputError("--dt must be positive")
+        scene = model.Scene(args.scene, robot_dir)
+        actions = model.load_plan(args.plan, scene)
+        rep = Replay(scene, actions, args.dt)
+    except model.InputError as e:
+        print(f"resim: bad input: {e}", file=sys.stderr)
+        return 2
+    pairs = build_pairs(rep)
+    inst_pair, inst_t, depth = narrow_phase(rep, pairs, args.threshold)
+    own = own_findings(rep, pairs, inst_pair, inst_t, depth)
+    other = other_findings(rep, pairs, inst_pair, inst_t, depth, args.threshold)
+    limits = check_limits(scene.robot, actions)
+    grasps = check_grasps(rep, actions)
+    lines, summary = report(rep, own, other, limits, grasps, args.threshold, args.worst, time.time() - start)
+    summary["scene"], summary["plan"] = args.scene, args.plan
+    for line in lines:
+        print(line)
+    print(f"SUMMARY {os.path.basename(args.plan)}: {'VALID' if summary['valid'] else 'INVALID'}; "
+          f"own-object {summary['own_actions']} actions (approach {summary['own_approach_samples']} samples "
+          f"worst {summary['own_approach_worst_mm']} mm, elsewhere {summary['own_elsewhere_samples']} samples "
+          f"worst {summary['own_elsewhere_worst_mm']} mm); other > {args.threshold * 1e3:g} mm "
+          f"{summary['other_samples']} samples worst {summary['other_worst_mm']} mm; limits "
+          f"{summary['limit_findings']}; grasp > 5 mm {summary['grasp_flags']}; {summary['samples']} samples "
+          f"in {summary['check_seconds']} s")
+    if args.json is not None:
+        text = json.dumps(summary, indent=1, sort_keys=True)
+        if args.json == "-":
+            print(text)
+        else:
+            with open(args.json, "w") as f:
+                f.write(text + "\n")
+    return 0 if summary["valid"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

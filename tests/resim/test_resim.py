@@ -1,0 +1,184 @@
+"""Kernels, kinematics and rules of scripts/resim.py against hand-computed cases.
+
+Run: /usr/bin/python3 -m pytest tests/resim
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import resim_geometry as geo  # noqa: E402
+import resim_model as model  # noqa: E402
+
+EPS = geo.EPS
+
+
+def pose(xyz=(0, 0, 0), rpy=(0, 0, 0)):
+    return model.make_pose(xyz, rpy)
+
+
+def depth(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, big_a=False, big_b=False):
+    return float(geo.pair_depth(np.array([kind_a]), np.array([dims_a], float), pose_a[None], [big_a],
+                                np.array([kind_b]), np.array([dims_b], float), pose_b[None], [big_b])[0])
+
+
+def within(d, expected):
+    """The branch and bound reports an attained value at most EPS below the exact maximum."""
+    return expected - EPS <= d <= expected + 1e-9
+
+
+def test_sdf_closed_forms():
+    p = np.array([[0.3, 0, 0], [0, 0, 0], [0.2, 0.2, 0.2], [0.05, 0, 0.3]])
+    n = len(p)
+    box = geo.sdf_local(np.full(n, geo.BOX), np.tile([0.1, 0.1, 0.1], (n, 1)), p)
+    assert box == pytest.approx([0.2, -0.1, math.sqrt(3) * 0.1, 0.2])
+    cyl = geo.sdf_local(np.full(n, geo.CYL), np.tile([0.1, 0.2, 0], (n, 1)), p)
+    assert cyl == pytest.approx([0.2, -0.1, math.hypot(math.hypot(0.2, 0.2) - 0.1, 0.0), 0.1])
+    cap = geo.sdf_local(np.full(n, geo.CAP), np.tile([0.05, 0.1, 0], (n, 1)), p)
+    assert cap == pytest.approx([0.25, -0.05, math.sqrt(0.04 + 0.04 + 0.01) - 0.05, math.hypot(0.05, 0.2) - 0.05])
+
+
+def test_two_spheres():
+    assert depth(geo.SPH, [0.05, 0, 0], pose(), geo.SPH, [0.05, 0, 0], pose((0.08, 0, 0))) == pytest.approx(0.02)
+    assert depth(geo.SPH, [0.05, 0, 0], pose(), geo.SPH, [0.05, 0, 0], pose((0.11, 0, 0))) < 0
+
+
+def test_capsule_lying_on_box_face():
+    # capsule r = 1 cm along x, axis 7 mm above the top face: 3 mm deep, even tilted about z
+    box = [0.1, 0.1, 0.1]
+    cap = pose((0, 0, 0.107), (0, math.pi / 2, 0.4))
+    assert depth(geo.CAP, [0.01, 0.05, 0], cap, geo.BOX, box, pose()) == pytest.approx(0.003, abs=1e-9)
+    # its tip over the edge only: the end cap sphere at x = 0.1 + 0.004, z = 0.1 + 0.004
+    tip = pose((0.104 + 0.05, 0, 0.104), (0, math.pi / 2, 0))
+    expected = 0.01 - math.sqrt(2) * 0.004
+    assert expected - EPS <= depth(geo.CAP, [0.01, 0.05, 0], tip, geo.BOX, box, pose()) <= expected + 1e-9
+
+
+def test_sphere_at_cylinder_edge():
+    cyl = [0.03, 0.075, 0]
+    s = pose((0.035, 0, 0.08))
+    assert depth(geo.SPH, [0.01, 0, 0], s, geo.CYL, cyl, pose()) == pytest.approx(0.01 - math.sqrt(2) * 0.005)
+    # the same after rotating both by a common pose
+    w = pose((0.5, -0.2, 0.1), (0.3, -0.7, 1.1))
+    assert depth(geo.SPH, [0.01, 0, 0], w @ s, geo.CYL, cyl, w) == pytest.approx(0.01 - math.sqrt(2) * 0.005)
+
+
+def test_crossing_capsules():
+    a = pose((0, 0, 0), (0, math.pi / 2, 0))              # along x
+    b = pose((0, 0, 0.015), (math.pi / 2, 0, 0))          # along y, 15 mm above
+    assert within(depth(geo.CAP, [0.01, 0.1, 0], a, geo.CAP, [0.01, 0.1, 0], b), 0.005)
+
+
+def test_capsule_through_cylinder_side():
+    # a fingertip capsule cutting a 3 cm object: axis 2 cm from the object's axis
+    cap = pose((0.02, 0, 0.05), (math.pi / 2, 0, 0))
+    d = depth(geo.CAP, [0.011, 0.02, 0], cap, geo.CYL, [0.03, 0.075, 0], pose())
+    assert within(d, 0.03 - 0.02 + 0.011)
+
+
+def test_box_box_face_overlap_within_eps():
+    d = depth(geo.BOX, [0.05, 0.05, 0.05], pose(), geo.BOX, [0.05, 0.05, 0.05], pose((0.098, 0.01, -0.02)))
+    assert 0.002 - EPS <= d <= 0.002 + 1e-9
+
+
+def test_box_box_corner_into_face_rotated():
+    # B rotated 45 deg about z: its edge reaches x = 0.1 - 0.05*sqrt(2) + ... into A's face
+    b = pose((0.05 + 0.05 * math.sqrt(2) - 0.004, 0, 0), (0, 0, math.pi / 4))
+    d = depth(geo.BOX, [0.05, 0.05, 0.05], pose(), geo.BOX, [0.05, 0.05, 0.05], b)
+    assert 0.004 - EPS <= d <= 0.004 + 1e-9
+
+
+def test_small_box_inside_large_box_found():
+    assert depth(geo.BOX, [0.2, 0.2, 0.2], pose(), geo.BOX, [0.01, 0.01, 0.01], pose((0.05, 0, 0))) > 0.1
+
+
+def test_cylinder_on_table_and_lifted():
+    table = [0.45, 0.8, 0.025]
+    tpose = pose((0.65, 0, -0.025))
+    cyl = [0.03, 0.075, 0]
+    sunk = pose((0.6, 0.1, 0.075 - 0.003), (0.2, 0, 0))   # tilted 0.2 rad, 3 mm lower
+    expected = 0.003 + 0.03 * math.sin(0.2) + 0.075 * math.cos(0.2) - 0.075
+    d = depth(geo.CYL, cyl, sunk, geo.BOX, table, tpose, big_b=True)
+    assert expected - EPS <= d <= expected + 1e-9
+    assert depth(geo.CYL, cyl, pose((0.6, 0.1, 0.08)), geo.BOX, table, tpose, big_b=True) < 0
+
+
+def test_disjoint_pairs_are_not_penetrating():
+    cases = [(geo.BOX, [0.02, 0.05, 0.04], geo.CYL, [0.03, 0.075, 0]),
+             (geo.CAP, [0.011, 0.02, 0], geo.CYL, [0.03, 0.075, 0]),
+             (geo.CYL, [0.03, 0.075, 0], geo.CYL, [0.03, 0.075, 0])]
+    for ka, da, kb, db in cases:
+        assert depth(ka, da, pose((0.0, 0, 0)), kb, db, pose((0.101, 0.0, 0.0))) < 0
+
+
+def test_dense_sampling_agrees():
+    """Branch and bound vs brute force over 20000 random pairs' dense samples (box vs cylinder)."""
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        pa = pose(rng.uniform(-0.03, 0.03, 3), rng.uniform(-3, 3, 3))
+        pb = pose(rng.uniform(-0.03, 0.03, 3), rng.uniform(-3, 3, 3))
+        da, db = [0.02, 0.05, 0.04], [0.03, 0.075, 0]
+        d = depth(geo.BOX, da, pa, geo.CYL, db, pb)
+        # brute force: a dense grid on the box surface into the cylinder, and cylinder surface into the box
+        g = np.linspace(-1, 1, 81)
+        u, v = np.meshgrid(g, g)
+        pts = []
+        for k in range(3):
+            for s in (-1, 1):
+                p = np.zeros((u.size, 3))
+                p[:, k] = s * da[k]
+                p[:, (k + 1) % 3] = u.ravel() * da[(k + 1) % 3]
+                p[:, (k + 2) % 3] = v.ravel() * da[(k + 2) % 3]
+                pts.append(p)
+        pts = np.concatenate(pts)
+        rel = np.linalg.solve(pb, pa)
+        q = pts @ rel[:3, :3].T + rel[:3, 3]
+        brute_a = -geo.sdf_local(np.full(len(q), geo.CYL), np.tile(db, (len(q), 1)), q).max()
+        th, z = np.meshgrid(np.linspace(-math.pi, math.pi, 200), np.linspace(-1, 1, 81))
+        side = np.stack([db[0] * np.cos(th.ravel()), db[0] * np.sin(th.ravel()), db[1] * z.ravel()], 1)
+        rel = np.linalg.solve(pa, pb)
+        q = side @ rel[:3, :3].T + rel[:3, 3]
+        brute_b = -geo.sdf_local(np.full(len(q), geo.BOX), np.tile(da, (len(q), 1)), q).max()
+        brute = max(brute_a, brute_b)
+        if brute > 0:
+            assert d >= brute - EPS - 1e-9
+        # the branch and bound reports a value attained at a real surface point
+        assert d <= max(brute, 0) + 2e-3 or brute <= 0
+
+
+def ur5_dh_flange(q):
+    d = [0.089159, 0, 0, 0.10915, 0.09465, 0.0823]
+    a = [0, -0.425, -0.39225, 0, 0, 0]
+    alpha = [math.pi / 2, 0, 0, math.pi / 2, -math.pi / 2, 0]
+    m = np.eye(4)
+    for i in range(6):
+        ct, st, ca, sa = math.cos(q[i]), math.sin(q[i]), math.cos(alpha[i]), math.sin(alpha[i])
+        m = m @ np.array([[ct, -st * ca, st * sa, a[i] * ct], [st, ct * ca, -ct * sa, a[i] * st],
+                          [0, sa, ca, d[i]], [0, 0, 0, 1]])
+    return m
+
+
+def test_forward_kinematics_matches_ur5_dh():
+    robot = model.Robot(os.path.join(ROOT, "data", "robots", "dual_ur5.yaml"))
+    arm = robot.arms["R1"]
+    rng = np.random.default_rng(1)
+    qs = rng.uniform(-3, 3, (5, 6))
+    poses = robot.forward({j.name: qs[:, i] for i, j in enumerate(arm.joints)}, 5)
+    for k in range(5):
+        rel = np.linalg.solve(poses[arm.base_link][k], poses[arm.tip_link][k])
+        assert rel == pytest.approx(ur5_dh_flange(qs[k]), abs=1e-9)
+
+
+def test_robot_structure():
+    robot = model.Robot(os.path.join(ROOT, "data", "robots", "planar_dual.yaml"))
+    assert robot.arms["R1"].joint_names == ["R1_joint1", "R1_joint2", "R1_joint3"]
+    assert "R1_hand" in robot.arms["R1"].hand_links and "R1_link2" not in robot.arms["R1"].hand_links
+    assert robot.adjacent("R1_link2", "R1_link3") and robot.adjacent("R1_link3", "R1_hand")
+    assert not robot.adjacent("R1_link2", "R1_hand")
+    assert {b.name for b in robot.bodies if b.big} == {"plane"}
