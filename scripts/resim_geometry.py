@@ -16,8 +16,9 @@ B in A (if two convex bodies overlap, one's surface enters the other).
 
 The maximum is found by branch and bound over surface (or segment) patches: a patch whose centre
 scores f and whose points all lie within rho of the centre scores at most f + rho (Lipschitz).
-Patches are split until rho <= EPS, so the reported depth is within EPS below the exact maximum
-and every overlap deeper than EPS is found.
+Patches are split until rho <= EPS, or until they cannot beat the depth found by more than REL
+of it, so the reported depth d is an attained value and the exact maximum is at most
+max(d + EPS, d * (1 + REL)): every overlap deeper than EPS is found.
 """
 import math
 
@@ -25,8 +26,9 @@ import numpy as np
 
 BOX, CYL, CAP, SPH = 0, 1, 2, 3
 EPS = 2.5e-4                  # patch radius at which refinement stops (metres)
-INITIAL_PATCH = 0.02          # initial patches are at most about this long (metres)
-MAX_PATCHES = 1024            # per pair: beyond this the lowest-bound patches are dropped, and
+INITIAL_PATCH = 0.05          # initial patches are at most about this long (metres)
+REL = 0.1                     # an overlap already found is refined to 10 % of its depth
+MAX_PATCHES = 256             # per pair: beyond this the lowest-bound patches are dropped, and
                               # their bound is kept in UNRESOLVED (flat face-on-face overlaps)
 UNRESOLVED = {"worst": 0.0}   # largest (bound of a dropped patch - reported depth) seen, metres
 
@@ -121,16 +123,6 @@ def patch_points(kind, dims, surface, c0, c1, h0, h1):
     return p, rho, ball
 
 
-_template_cache = {}
-
-
-def _template(kind, dims):
-    key = (int(kind), tuple(np.round(dims, 12)))
-    if key not in _template_cache:
-        _template_cache[key] = initial_patches(kind, dims)
-    return _template_cache[key]
-
-
 def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
     """Depth of each A in its B (N,), see the module comment; poses (N,4,4) in one frame.
 
@@ -140,11 +132,13 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
     if n == 0:
         return best
     rel = np.linalg.solve(pose_b, pose_a)            # A's frame in B's frame
+    shapes, which = np.unique(np.column_stack([kind_a, dims_a]), axis=0, return_inverse=True)
     inst, rows = [], []
-    for i in range(n):
-        t = _template(kind_a[i], dims_a[i])
-        inst.append(np.full(len(t), i))
-        rows.append(t)
+    for u, shape in enumerate(shapes):
+        t = initial_patches(int(shape[0]), shape[1:])
+        members = np.nonzero(which.ravel() == u)[0]
+        inst.append(np.repeat(members, len(t)))
+        rows.append(np.tile(t, (len(members), 1)))
     inst = np.concatenate(inst)
     cells = np.concatenate(rows)
     while len(inst):
@@ -155,7 +149,8 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
         f = ball - sdf_local(kind_b[inst], dims_b[inst], pb)
         np.maximum.at(best, inst, f)
         ub = f + rho
-        keep = (ub > np.maximum(best[inst], floor)) & (rho > EPS)
+        b = best[inst]
+        keep = (ub > np.maximum(b + REL * np.maximum(b, 0), floor)) & (rho > EPS)
         if not keep.any():
             break
         inst, cells, ub = inst[keep], cells[keep], ub[keep]

@@ -29,8 +29,8 @@ def depth(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, big_a=False, big_b=Fal
 
 
 def within(d, expected):
-    """The branch and bound reports an attained value at most EPS below the exact maximum."""
-    return expected - EPS <= d <= expected + 1e-9
+    """The branch and bound reports an attained value d with exact <= max(d + EPS, d (1 + REL))."""
+    return d <= expected + 1e-9 and expected <= max(d + EPS, d * (1 + geo.REL)) + 1e-12
 
 
 def test_sdf_closed_forms():
@@ -57,7 +57,7 @@ def test_capsule_lying_on_box_face():
     # its tip over the edge only: the end cap sphere at x = 0.1 + 0.004, z = 0.1 + 0.004
     tip = pose((0.104 + 0.05, 0, 0.104), (0, math.pi / 2, 0))
     expected = 0.01 - math.sqrt(2) * 0.004
-    assert expected - EPS <= depth(geo.CAP, [0.01, 0.05, 0], tip, geo.BOX, box, pose()) <= expected + 1e-9
+    assert within(depth(geo.CAP, [0.01, 0.05, 0], tip, geo.BOX, box, pose()), expected)
 
 
 def test_sphere_at_cylinder_edge():
@@ -84,14 +84,14 @@ def test_capsule_through_cylinder_side():
 
 def test_box_box_face_overlap_within_eps():
     d = depth(geo.BOX, [0.05, 0.05, 0.05], pose(), geo.BOX, [0.05, 0.05, 0.05], pose((0.098, 0.01, -0.02)))
-    assert 0.002 - EPS <= d <= 0.002 + 1e-9
+    assert within(d, 0.002)
 
 
 def test_box_box_corner_into_face_rotated():
     # B rotated 45 deg about z: its edge reaches x = 0.1 - 0.05*sqrt(2) + ... into A's face
     b = pose((0.05 + 0.05 * math.sqrt(2) - 0.004, 0, 0), (0, 0, math.pi / 4))
     d = depth(geo.BOX, [0.05, 0.05, 0.05], pose(), geo.BOX, [0.05, 0.05, 0.05], b)
-    assert 0.004 - EPS <= d <= 0.004 + 1e-9
+    assert within(d, 0.004)
 
 
 def test_small_box_inside_large_box_found():
@@ -105,7 +105,7 @@ def test_cylinder_on_table_and_lifted():
     sunk = pose((0.6, 0.1, 0.075 - 0.003), (0.2, 0, 0))   # tilted 0.2 rad, 3 mm lower
     expected = 0.003 + 0.03 * math.sin(0.2) + 0.075 * math.cos(0.2) - 0.075
     d = depth(geo.CYL, cyl, sunk, geo.BOX, table, tpose, big_b=True)
-    assert expected - EPS <= d <= expected + 1e-9
+    assert within(d, expected)
     assert depth(geo.CYL, cyl, pose((0.6, 0.1, 0.08)), geo.BOX, table, tpose, big_b=True) < 0
 
 
@@ -147,7 +147,7 @@ def test_dense_sampling_agrees():
         brute_b = -geo.sdf_local(np.full(len(q), geo.BOX), np.tile(da, (len(q), 1)), q).max()
         brute = max(brute_a, brute_b)
         if brute > 0:
-            assert d >= brute - EPS - 1e-9
+            assert max(d + EPS, d * (1 + geo.REL)) >= brute - 1e-9
         # the branch and bound reports a value attained at a real surface point
         assert d <= max(brute, 0) + 2e-3 or brute <= 0
 
@@ -182,3 +182,107 @@ def test_robot_structure():
     assert robot.adjacent("R1_link2", "R1_link3") and robot.adjacent("R1_link3", "R1_hand")
     assert not robot.adjacent("R1_link2", "R1_hand")
     assert {b.name for b in robot.bodies if b.big} == {"plane"}
+
+
+# ---- whole plans on the planar robot -------------------------------------------------------
+PLANAR = model.Robot(os.path.join(ROOT, "data", "robots", "planar_dual.yaml"))
+HOME = list(PLANAR.arms["R1"].home)
+GRASP_Q = [0.0, 0.5, 0.5]
+
+
+def tcp_at(q):
+    arm = PLANAR.arms["R1"]
+    poses = PLANAR.forward({j.name: np.array([v]) for j, v in zip(arm.joints, q)}, 1)
+    return poses[arm.tcp_link][0]
+
+
+def run_plan(tmp_path, objects, points, grasp_t, extra=(), robot_yaml=None):
+    """Writes a planar scene and a one-action plan for R1 (grasp O1), returns (exit, summary)."""
+    scene = {"name": "t", "robot": robot_yaml or "planar_dual", "objects": objects, "targets": ["O1"]}
+    plan = {"status": "solved", "steps": [{"R1": {
+        "object": "O1", "action": "grasp", "grasp_t": grasp_t,
+        "trajectory": {"joint_names": ["R1_joint1", "R1_joint2", "R1_joint3"],
+                       "points": [{"t": t, "q": q} for t, q in points]}}, "R2": None}]}
+    import yaml
+    (tmp_path / "scene.yaml").write_text(yaml.safe_dump(scene))
+    (tmp_path / "plan.json").write_text(json.dumps(plan))
+    out = tmp_path / "summary.json"
+    import resim
+    rc = resim.main([str(tmp_path / "scene.yaml"), str(tmp_path / "plan.json"), "--json", str(out),
+                     "--robot-dir", os.path.join(ROOT, "data", "robots"), *extra])
+    return rc, (json.loads(out.read_text()) if out.exists() else None)
+
+
+def box_at(name, pose4, size=0.05):
+    x, y = pose4[0, 3], pose4[1, 3]
+    return {"id": name, "shape": "box", "size": [size, size, 0.05], "xyz": [float(x), float(y), 0.03],
+            "rpy": [0, 0, float(math.atan2(pose4[1, 0], pose4[0, 0]))]}
+
+
+def planar_ik(target, q):
+    """Newton steps on (x, y, heading) of R1's TCP."""
+    def f(q):
+        m = tcp_at(q)
+        return np.array([m[0, 3], m[1, 3], math.atan2(m[1, 0], m[0, 0])])
+    want = np.array([target[0, 3], target[1, 3], math.atan2(target[1, 0], target[0, 0])])
+    q = np.array(q, float)
+    for _ in range(50):
+        jac = np.column_stack([(f(q + 1e-6 * e) - f(q)) / 1e-6 for e in np.eye(3)])
+        q = q - np.linalg.solve(jac, f(q) - want)
+    assert np.allclose(f(q), want, atol=1e-9)
+    return list(q)
+
+
+def straight_approach(t0=0.0):
+    """home -> TCP 20 cm back along the hand -> 20 steps straight in -> grasp."""
+    grasp = tcp_at(GRASP_Q)
+    points, q = [(t0, HOME)], GRASP_Q
+    back = []
+    for k in range(21):
+        target = grasp.copy()
+        target[:3, 3] -= grasp[:3, 0] * 0.2 * k / 20
+        q = planar_ik(target, q)
+        back.append(q)
+    start = back[-1]
+    points += [(t0 + 1.5, [start[0], HOME[1], HOME[2]]), (t0 + 3.0, [start[0], HOME[1], HOME[2]])]
+    for k, q in enumerate(reversed(back)):
+        points.append((t0 + 4.5 + k * 0.1, q))
+    return points, points[-1][0]
+
+
+def test_clean_plan_passes(tmp_path):
+    points, grasp_t = straight_approach()
+    far = np.eye(4)
+    far[:3, 3] = [0.9, -0.5, 0.03]
+    rc, s = run_plan(tmp_path, [box_at("O1", tcp_at(GRASP_Q), 0.03), box_at("O2", far)], points, grasp_t)
+    assert s["own_actions"] == 0 and s["other_samples"] == 0 and s["grasp_flags"] == 0, s
+    assert s["limit_findings"] == 0 and rc == 0
+
+
+def test_hand_through_own_object_before_grasp_fails(tmp_path):
+    points, grasp_t = straight_approach()
+    # a second object O1' where the TCP passes 2 s before the grasp: the action's object is there
+    q_mid = list(np.array(HOME) + (np.array(points[1][1]) - np.array(HOME)) / 3)
+    obj = box_at("O1", tcp_at(q_mid))
+    rc, s = run_plan(tmp_path, [obj], points, grasp_t)
+    assert rc == 1 and s["own_elsewhere_samples"] > 0 and s["own_elsewhere_worst_mm"] > 5
+    assert s["grasp_flags"] == 1             # and the TCP is far from it at grasp_t
+
+
+def test_time_scaled_by_half_breaks_velocity_or_acceleration(tmp_path):
+    pts = [(0.0, HOME), (1.0, [1.0, 1.0, 0.5]), (1.5, [0.2, 0.9, 0.9]), (2.5, GRASP_Q)]
+    fast = [(t * 0.5, q) for t, q in pts]
+    rc, s = run_plan(tmp_path, [box_at("O1", tcp_at(GRASP_Q), 0.03)], fast, 1.25)
+    assert rc == 1 and s["limit_findings"] > 0
+
+
+def test_early_grasp_t_is_flagged(tmp_path):
+    points, grasp_t = straight_approach()
+    rc, s = run_plan(tmp_path, [box_at("O1", tcp_at(GRASP_Q), 0.03)], points + [(grasp_t + 1.0, GRASP_Q)],
+                     grasp_t - 0.3)
+    assert rc == 1 and s["grasp_flags"] == 1 and s["grasp_worst_mm"] > 5
+
+
+def test_bad_input_exit_2(tmp_path):
+    rc, s = run_plan(tmp_path, [{"id": "O1", "shape": "cone", "xyz": [0, 0, 0]}], [(0, HOME)], 0.0)
+    assert rc == 2 and s is None
