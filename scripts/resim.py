@@ -41,7 +41,12 @@ class Entity:
         return self.poses[idx] if self.moving else np.broadcast_to(self.poses[0], (len(idx), 4, 4))
 
     def centres(self):
-        return self.poses[:, :3, 3]
+        if not hasattr(self, "_centres"):
+            self._centres = np.ascontiguousarray(self.poses[:, :3, 3])
+        return self._centres
+
+    def centre_at(self, idx):
+        return self.centres()[idx] if self.moving else np.broadcast_to(self.centres()[0], (len(idx), 3))
 
 
 class Replay:
@@ -194,48 +199,55 @@ def displacement(entity):
 
 
 def narrow_phase(rep, pairs, threshold):
-    """Instances (pair index, time index, depth) with depth above each category's floor."""
-    inst_pair, inst_t = [], []
+    """Instances (pair index, time index, depth) that may exceed their floor, with their depth.
+
+    Broad phase: bounding spheres, then the bound depth <= R_A - SDF_B(centre_A) (and the same
+    with A and B swapped), valid because every witness of A lies within R_A of its centre."""
+    keep = []
     for k, (a, b, cat, mask) in enumerate(pairs):
+        floor = 0.0 if cat == "own" else threshold
         idx = np.nonzero(mask)[0]
-        ca = a.centres()[idx] if a.moving else a.poses[0, :3, 3][None]
-        cb = b.centres()[idx] if b.moving else b.poses[0, :3, 3][None]
-        near = np.linalg.norm(ca - cb, axis=-1) <= a.body.bound_radius + b.body.bound_radius
-        idx = idx[np.broadcast_to(near, idx.shape)]
-        inst_pair.append(np.full(len(idx), k))
-        inst_t.append(idx)
-    inst_pair = np.concatenate(inst_pair) if inst_pair else np.zeros(0, int)
-    inst_t = np.concatenate(inst_t) if inst_t else np.zeros(0, int)
+        d = a.centre_at(idx) - b.centre_at(idx)
+        reach = a.body.bound_radius + b.body.bound_radius + floor
+        idx = idx[np.einsum("ni,ni->n", d, d) < reach * reach]
+        if not len(idx):
+            continue
+        pa, pb = a.at(idx), b.at(idx)
+        ub = np.minimum(a.body.bound_radius - _sdf_at(b.body, pb, pa[:, :3, 3]),
+                        b.body.bound_radius - _sdf_at(a.body, pa, pb[:, :3, 3]))
+        sel = ub > floor
+        if sel.any():
+            keep.append((k, idx[sel], pa[sel], pb[sel], floor))
+    if not keep:
+        return np.zeros(0, int), np.zeros(0, int), np.zeros(0)
+    inst_pair = np.concatenate([np.full(len(x[1]), x[0]) for x in keep])
+    inst_t = np.concatenate([x[1] for x in keep])
+    pose_a = np.concatenate([x[2] for x in keep])
+    pose_b = np.concatenate([x[3] for x in keep])
+    floors = np.concatenate([np.full(len(x[1]), x[4]) for x in keep])
+    table = {name: np.array([getattr(pairs[k][side].body, field) for k in range(len(pairs))])
+             for name, side, field in (("kind_a", 0, "kind"), ("dims_a", 0, "dims"), ("big_a", 0, "big"),
+                                       ("kind_b", 1, "kind"), ("dims_b", 1, "dims"), ("big_b", 1, "big"))}
     depth = np.full(len(inst_pair), -np.inf)
     for lo in range(0, len(inst_pair), CHUNK):
         sl = slice(lo, lo + CHUNK)
-        ps, ts = inst_pair[sl], inst_t[sl]
-        floors = np.array([0.0 if pairs[p][2] == "own" else threshold for p in ps])
-        pose_a = np.empty((len(ps), 4, 4))
-        pose_b = np.empty((len(ps), 4, 4))
-        for p in np.unique(ps):
-            m = ps == p
-            a, b = pairs[p][0], pairs[p][1]
-            pose_a[m] = a.at(ts[m])
-            pose_b[m] = b.at(ts[m])
-        ea = [pairs[p][0].body for p in ps]
-        eb = [pairs[p][1].body for p in ps]
-        args = dict(kind_a=np.array([e.kind for e in ea]), dims_a=np.array([e.dims for e in ea]),
-                    pose_a=pose_a, big_a=np.array([e.big for e in ea]),
-                    kind_b=np.array([e.kind for e in eb]), dims_b=np.array([e.dims for e in eb]),
-                    pose_b=pose_b, big_b=np.array([e.big for e in eb]))
-        for floor in np.unique(floors):
-            m = floors == floor
-            sub = {k: v[m] for k, v in args.items()}
-            depth[np.nonzero(m)[0] + lo] = geo.pair_depth(floor=floor, **sub)
+        args = {name: v[inst_pair[sl]] for name, v in table.items()}
+        depth[sl] = geo.pair_depth(pose_a=pose_a[sl], pose_b=pose_b[sl], floor=floors[sl], **args)
     return inst_pair, inst_t, depth
+
+
+def _sdf_at(body, poses, points):
+    local = np.einsum("nji,nj->ni", poses[:, :3, :3], points - poses[:, :3, 3])
+    n = len(points)
+    return geo.sdf_local(np.full(n, body.kind), np.tile(body.dims, (n, 1)), local)
 
 
 def own_findings(rep, pairs, inst_pair, inst_t, depth):
     out = []
-    for p, ti, d in zip(inst_pair, inst_t, depth):
+    sel = depth > OWN_MIN_DEPTH
+    for p, ti, d in zip(inst_pair[sel], inst_t[sel], depth[sel]):
         a, o, cat, _ = pairs[p]
-        if cat != "own" or d <= OWN_MIN_DEPTH:
+        if cat != "own":
             continue
         t = rep.times[ti]
         act = next(x for x in rep.actions if x.arm == a.arm and x.object == o.name
@@ -252,9 +264,10 @@ def own_findings(rep, pairs, inst_pair, inst_t, depth):
 
 def other_findings(rep, pairs, inst_pair, inst_t, depth, threshold):
     out = []
-    for p, ti, d in zip(inst_pair, inst_t, depth):
+    sel = depth > threshold
+    for p, ti, d in zip(inst_pair[sel], inst_t[sel], depth[sel]):
         a, b, cat, _ = pairs[p]
-        if cat == "own" or d <= threshold:
+        if cat == "own":
             continue
         out.append(dict(rule=cat, a=a.name, b=b.name, depth=float(d), t=float(rep.times[ti])))
     return out

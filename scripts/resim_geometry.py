@@ -131,7 +131,11 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
     best = np.full(n, -np.inf)
     if n == 0:
         return best
-    rel = np.linalg.solve(pose_b, pose_a)            # A's frame in B's frame
+    floor = np.broadcast_to(np.asarray(floor, float), (n,))
+    rb = np.swapaxes(pose_b[:, :3, :3], 1, 2)
+    rel = np.zeros((n, 4, 4))                        # A's frame in B's frame
+    rel[:, :3, :3] = rb @ pose_a[:, :3, :3]
+    rel[:, :3, 3] = np.einsum("nij,nj->ni", rb, pose_a[:, :3, 3] - pose_b[:, :3, 3])
     shapes, which = np.unique(np.column_stack([kind_a, dims_a]), axis=0, return_inverse=True)
     inst, rows = [], []
     for u, shape in enumerate(shapes):
@@ -150,18 +154,19 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
         np.maximum.at(best, inst, f)
         ub = f + rho
         b = best[inst]
-        keep = (ub > np.maximum(b + REL * np.maximum(b, 0), floor)) & (rho > EPS)
+        keep = (ub > np.maximum(b + REL * np.maximum(b, 0), floor[inst])) & (rho > EPS)
         if not keep.any():
             break
         inst, cells, ub = inst[keep], cells[keep], ub[keep]
-        order = np.lexsort((-ub, inst))
-        inst, cells, ub = inst[order], cells[order], ub[order]
-        first = np.searchsorted(inst, inst, side="left")
-        over = (np.arange(len(inst)) - first) >= MAX_PATCHES // 4
-        if over.any():
-            gap = ub[over] - best[inst[over]]
-            UNRESOLVED["worst"] = max(UNRESOLVED["worst"], float(gap.max()))
-            inst, cells = inst[~over], cells[~over]
+        if np.bincount(inst).max() > MAX_PATCHES // 4:
+            order = np.lexsort((-ub, inst))
+            inst, cells, ub = inst[order], cells[order], ub[order]
+            first = np.searchsorted(inst, inst, side="left")
+            over = (np.arange(len(inst)) - first) >= MAX_PATCHES // 4
+            if over.any():
+                gap = ub[over] - best[inst[over]]
+                UNRESOLVED["worst"] = max(UNRESOLVED["worst"], float(gap.max()))
+                inst, cells = inst[~over], cells[~over]
         one_d = (cells[:, 4] == 0)
         children = []
         for d0 in (-0.5, 0.5):
@@ -182,6 +187,7 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
 
 
 def pair_depth(kind_a, dims_a, pose_a, big_a, kind_b, dims_b, pose_b, big_b, floor=0.0):
+    floor = np.broadcast_to(np.asarray(floor, float), (len(kind_a),))
     """Penetration depth of pairs (N,): >0 when overlapping; <=0 (not meaningful) otherwise."""
     kind_a, kind_b = np.asarray(kind_a), np.asarray(kind_b)
     big_a, big_b = np.asarray(big_a, bool), np.asarray(big_b, bool)
@@ -193,9 +199,9 @@ def pair_depth(kind_a, dims_a, pose_a, big_a, kind_b, dims_b, pose_b, big_b, flo
     out = np.full(len(kind_a), -np.inf)
     ia = np.nonzero(a_side)[0]
     if len(ia):
-        out[ia] = depth_of_in(kind_a[ia], dims_a[ia], pose_a[ia], kind_b[ia], dims_b[ia], pose_b[ia], floor)
+        out[ia] = depth_of_in(kind_a[ia], dims_a[ia], pose_a[ia], kind_b[ia], dims_b[ia], pose_b[ia], floor[ia])
     ib = np.nonzero(b_side)[0]
     if len(ib):
-        d = depth_of_in(kind_b[ib], dims_b[ib], pose_b[ib], kind_a[ib], dims_a[ib], pose_a[ib], floor)
+        d = depth_of_in(kind_b[ib], dims_b[ib], pose_b[ib], kind_a[ib], dims_a[ib], pose_a[ib], floor[ib])
         out[ib] = np.maximum(out[ib], d)
     return out

@@ -325,11 +325,12 @@ def load_plan(path, scene):
         raise InputError(f"{path}: status is not solved")
     actions = []
     for i, step in enumerate(plan.get("steps", [])):
-        for arm, spec in step.items():
+        if not isinstance(step, dict):
+            raise InputError(f"step {i}: not an object")
+        for arm in scene.robot.arms:
+            spec = step.get(arm)
             if spec is None:
                 continue
-            if arm not in scene.robot.arms:
-                raise InputError(f"step {i}: unknown arm {arm}")
             a = Action(arm, spec, i)
             if a.object not in scene.by_id or scene.by_id[a.object].fixed:
                 raise InputError(f"step {i} {arm}: unknown removable object {a.object}")
