@@ -164,8 +164,10 @@ def build_pairs(rep):
                     own |= (rep.times >= act.start_t) & (rep.times < act.grasp_t)
             exempt = (carrier == a.arm) & (a.link in arm.hand_links)
             static = (carrier == "") & (not a.moving)
+            held = carrier != ""
             pairs.append((a, o, "own", base & own))
-            pairs.append((a, o, "arm-object", base & ~own & ~exempt & ~static))
+            pairs.append((a, o, "arm-object", base & ~own & ~held & ~static))
+            pairs.append((a, o, "carried", base & held & ~exempt))
     for i, o in enumerate(objects):
         held = rep.carrier[o.name] != ""
         if not held.any():
@@ -349,7 +351,7 @@ def main(argv=None):
     ap.add_argument("--worst", type=int, default=5, help="findings printed per category")
     args = ap.parse_args(argv)
     robot_dir = args.robot_dir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "robots")
-    start = time.time()
+    start, cpu = time.time(), time.process_time()
     try:
         if not (args.dt > 0 and math.isfinite(args.dt)):
             raise model.InputError("--dt must be positive")
@@ -366,6 +368,7 @@ def main(argv=None):
     limits = check_limits(scene.robot, actions)
     grasps = check_grasps(rep, actions)
     lines, summary = report(rep, own, other, limits, grasps, args.threshold, args.worst, time.time() - start)
+    summary["check_cpu_seconds"] = round(time.process_time() - cpu, 2)
     summary["scene"], summary["plan"] = args.scene, args.plan
     for line in lines:
         print(line)
@@ -375,7 +378,8 @@ def main(argv=None):
           f"worst {summary['own_elsewhere_worst_mm']} mm); other > {args.threshold * 1e3:g} mm "
           f"{summary['other_samples']} samples worst {summary['other_worst_mm']} mm; limits "
           f"{summary['limit_findings']}; grasp > 5 mm {summary['grasp_flags']}; {summary['samples']} samples "
-          f"in {summary['check_seconds']} s")
+          f"(bodies move <= {summary['max_body_step_mm']} mm between samples) in {summary['check_seconds']} s "
+          f"({summary['check_cpu_seconds']} s CPU)")
     if args.json is not None:
         text = json.dumps(summary, indent=1, sort_keys=True)
         if args.json == "-":

@@ -67,7 +67,7 @@ s.update(planner=sys.argv[2], scene=sys.argv[3], solved=True)
 json.dump(s, open(sys.argv[4], "w"))
 print(f"own {s['own_actions']} act (appr {s['own_approach_worst_mm']} / else {s['own_elsewhere_worst_mm']} mm)"
       f" other {s['other_samples']} ({s['other_worst_mm']} mm) lim {s['limit_findings']}"
-      f" grasp {s['grasp_flags']} [{s['check_seconds']} s]")
+      f" grasp {s['grasp_flags']} [{s['check_cpu_seconds']} s CPU]")
 EOF
 )"
   done
@@ -79,7 +79,7 @@ done
 import glob, json, sys
 rows = [json.load(open(f)) for f in sorted(glob.glob(sys.argv[1] + "/*.res.json"))]
 print(f"{'planner':<11}{'plans':>6}{'solved':>7}{'own':>5}{'appr':>5}{'else':>5}{'worst_appr':>11}"
-      f"{'worst_else':>11}{'other>1mm':>10}{'worst_oth':>10}{'limits':>7}{'grasp':>6}{'s/plan':>8}")
+      f"{'worst_else':>11}{'other>1mm':>10}{'worst_oth':>10}{'limits':>7}{'grasp':>6}{'cpu s/plan':>11}")
 for planner in sys.argv[2:]:
     rs = [r for r in rows if r["planner"] == planner]
     ok = [r for r in rs if r["solved"]]
@@ -90,9 +90,9 @@ for planner in sys.argv[2:]:
     lim = sum(r["limit_findings"] > 0 for r in ok)
     gr = sum(r["grasp_flags"] > 0 for r in ok)
     w = lambda k: max((r[k] for r in ok), default=0.0)
-    sec = sum(r["check_seconds"] for r in ok) / max(len(ok), 1)
+    sec = sum(r["check_cpu_seconds"] for r in ok) / max(len(ok), 1)
     print(f"{planner:<11}{len(rs):>6}{len(ok):>7}{own:>5}{appr:>5}{els:>5}{w('own_approach_worst_mm'):>11.1f}"
-          f"{w('own_elsewhere_worst_mm'):>11.1f}{oth:>10}{w('other_worst_mm'):>10.1f}{lim:>7}{gr:>6}{sec:>8.2f}")
+          f"{w('own_elsewhere_worst_mm'):>11.1f}{oth:>10}{w('other_worst_mm'):>10.1f}{lim:>7}{gr:>6}{sec:>11.2f}")
 print("own/appr/else: solved plans with a body of the acting arm inside its own object before grasp_t "
       "(any / on the last 9 cm approach / elsewhere); other>1mm, limits, grasp (>5 mm): plans with such a finding")
 EOF

@@ -196,11 +196,11 @@ def tcp_at(q):
     return poses[arm.tcp_link][0]
 
 
-def run_plan(tmp_path, objects, points, grasp_t, extra=(), robot_yaml=None):
+def run_plan(tmp_path, objects, points, grasp_t, extra=(), robot_yaml=None, action=None):
     """Writes a planar scene and a one-action plan for R1 (grasp O1), returns (exit, summary)."""
     scene = {"name": "t", "robot": robot_yaml or "planar_dual", "objects": objects, "targets": ["O1"]}
     plan = {"status": "solved", "steps": [{"R1": {
-        "object": "O1", "action": "grasp", "grasp_t": grasp_t,
+        **(action or {}), "object": "O1", "action": "grasp", "grasp_t": grasp_t,
         "trajectory": {"joint_names": ["R1_joint1", "R1_joint2", "R1_joint3"],
                        "points": [{"t": t, "q": q} for t, q in points]}}, "R2": None}]}
     import yaml
@@ -286,3 +286,35 @@ def test_early_grasp_t_is_flagged(tmp_path):
 def test_bad_input_exit_2(tmp_path):
     rc, s = run_plan(tmp_path, [{"id": "O1", "shape": "cone", "xyz": [0, 0, 0]}], [(0, HOME)], 0.0)
     assert rc == 2 and s is None
+
+
+def preshape_robot(tmp_path):
+    """planar_dual with R1 hand preshapes: open = a ball at the TCP, closed = a ball behind the palm."""
+    import yaml
+    urdf = open(os.path.join(ROOT, "data", "robots", "planar_dual.urdf")).read()
+    extra = ""
+    for name, x in (("open", 0.06), ("closed", -0.03)):
+        extra += (f'<joint name="R1_hand_{name}_joint" type="fixed"><parent link="R1_hand"/>'
+                  f'<child link="R1_hand_{name}"/><origin xyz="0 0 0" rpy="0 0 0"/></joint>'
+                  f'<link name="R1_hand_{name}"><collision name="R1_{name}_ball"><origin xyz="{x} 0 0" '
+                  f'rpy="0 0 0"/><geometry><sphere radius="0.01"/></geometry></collision></link>\n')
+    urdf = urdf.replace('<link name="R1_tcp"/>', '<link name="R1_tcp"/>\n' + extra)
+    (tmp_path / "robot.urdf").write_text(urdf)
+    spec = yaml.safe_load(open(os.path.join(ROOT, "data", "robots", "planar_dual.yaml")))
+    spec["urdf"] = "robot.urdf"
+    spec["arms"]["R1"]["hand_preshapes"] = {"open": "R1_hand_open", "closed": "R1_hand_closed"}
+    (tmp_path / "robot.yaml").write_text(yaml.safe_dump(spec))
+    return str(tmp_path / "robot.yaml")
+
+
+def test_hand_preshapes_follow_close_t(tmp_path):
+    points, grasp_t = straight_approach()
+    robot = preshape_robot(tmp_path)
+    objects = [box_at("O1", tcp_at(GRASP_Q), 0.03)]
+    # open until grasp_t: the open ball at the TCP ends at the object centre
+    rc, s = run_plan(tmp_path, objects, points, grasp_t, robot_yaml=robot)
+    assert rc == 1 and s["own_approach_samples"] > 0 and s["own_elsewhere_samples"] == 0
+    assert 25.0 / (1 + geo.REL) - 0.01 <= s["own_approach_worst_mm"] <= 25.0 + 0.01   # ball centred: 10 + 15 mm
+    # closed 1 s early (TCP still 10 cm out): the open ball is gone, the closed one is clear
+    rc, s = run_plan(tmp_path, objects, points, grasp_t, robot_yaml=robot, action={"close_t": grasp_t - 1.0})
+    assert rc == 0 and s["own_actions"] == 0, s
