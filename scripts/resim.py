@@ -2,9 +2,34 @@
 """Independent re-simulation checker of Duet plans (issue 11): own URDF reading, forward
 kinematics and geometry; shares no code with Duet.
 
-usage: resim.py SCENE.yaml PLAN.json [--robot-dir data/robots] [--dt 0.002] [--json OUT|-]
+usage: resim.py SCENE.yaml PLAN.json [--robot-dir data/robots] [--dt 0.002] [--json [OUT]]
        [--threshold 0.001] [--worst 5]
 Exit 0: no finding breaks rules (a)-(d); 1: some does; 2: bad input.
+
+Replay: each arm is at home until its first trajectory, follows its trajectories linearly
+between points, holds its last point in between and after. Samples every dt from 0 to the
+plan's last event, plus every grasp_t, release_t, close_t and open_t. An action's object is
+carried from grasp_t (pose in hand = inverse(TCP at grasp_t) * its initial pose), a removed one
+until release_t, then gone; a target to the end. Hand preshapes (robot YAML, optional): the
+bodies of the `open` link exist only while the hand is open, those of `closed` only while it is
+closed, closed from close_t (else grasp_t) to open_t (else release_t; a target: the end).
+Rules:
+ (a) own object: from the start of an action's trajectory until its grasp_t, any body of the
+     acting arm overlapping the action's object (depth > 1 um); approach = TCP within 9 cm of
+     its grasp-time position, elsewhere otherwise.
+ (b) any other depth > --threshold: arm bodies vs cell bodies (not an arm's base link vs the
+     link it is mounted on), vs objects present and not carried, vs the other arm; carried
+     objects vs cell bodies (not the table while within 1 mm of where the object stood), vs
+     every object and arm body (not its own arm's hand links: the links rigidly attached to
+     the arm's last moving joint); self: bodies of one arm whose links are not in one rigid
+     group and not parent and child across a joint, minus self_collision_exclusions.
+ (c) limits of every trajectory point (1e-3 relative tolerance): URDF position limits,
+     velocity (finite differences) <= URDF velocity, acceleration (second differences over the
+     mid-interval times) <= the arm's max_acceleration; a trajectory not starting where its arm
+     is, a zero-duration step that moves, or overlapping trajectories of one arm.
+ (d) at each grasp_t the TCP distance to the object's listed grasps, else its axis (cylinder;
+     box: its most vertical local axis), else centre (sphere): reported, > 5 mm flagged.
+Depths: see resim_geometry (exact SDFs, branch and bound to EPS = 0.25 mm).
 """
 import argparse
 import json

@@ -27,7 +27,7 @@ import numpy as np
 BOX, CYL, CAP, SPH = 0, 1, 2, 3
 EPS = 2.5e-4                  # patch radius at which refinement stops (metres)
 INITIAL_PATCH = 0.05          # initial patches are at most about this long (metres)
-REL = 0.1                     # an overlap already found is refined to 10 % of its depth
+REL = 0.02                    # an overlap already found is refined to 2 % of its depth
 MAX_PATCHES = 256             # per pair: beyond this the lowest-bound patches are dropped, and
                               # their bound is kept in UNRESOLVED (flat face-on-face overlaps)
 UNRESOLVED = {"worst": 0.0}   # largest (bound of a dropped patch - reported depth) seen, metres
