@@ -313,18 +313,21 @@ def worst_per_key(findings, key, n):
 
 
 def report(rep, own, other, limits, grasps, threshold, worst, elapsed):
-    lines = []
+    lines, listed = [], []
     for seg in ("elsewhere", "approach"):
         sel = [f for f in own if f["segment"] == seg]
         for f, n in worst_per_key(sel, lambda f: (f["step"], f["arm"], f["body"]), worst):
+            listed.append(dict(f, samples=n))
             lines.append(f"OWN-OBJECT {seg}: {f['arm']} {f['body']} {f['depth'] * 1e3:.1f} mm inside "
                          f"{f['object']} at t={f['t']:.3f} s ({f['before_grasp']:.3f} s before grasp_t), "
                          f"TCP {f['tcp_to_grasp'] * 1e3:.0f} mm from grasp pose, hand {f['hand']} "
                          f"[step {f['step']}, {n} samples]")
     for f, n in worst_per_key(other, lambda f: (f["rule"], f["a"], f["b"]), worst):
+        listed.append(dict(f, samples=n))
         lines.append(f"PENETRATION {f['rule']}: {f['a']} / {f['b']} {f['depth'] * 1e3:.1f} mm at "
                      f"t={f['t']:.3f} s [{n} samples]")
     for f in sorted(limits, key=lambda f: -f["excess"])[:worst]:
+        listed.append(dict(f, rule="limit"))
         lines.append(f"LIMIT {f['kind']}: {f['arm']} step {f['step']} {f['joint']} {f['value']:.4g} "
                      f"beyond {f['limit']:.4g} at t={f['t']:.3f} s")
     for g in grasps:
@@ -337,6 +340,8 @@ def report(rep, own, other, limits, grasps, threshold, worst, elapsed):
     summary["check_seconds"] = round(elapsed, 2)
     summary["max_body_step_mm"] = round(rep.body_step_bound() * 1e3, 3)
     summary["sampling_eps_mm"] = geo.EPS * 1e3
+    summary["hand_preshapes"] = any(a.open_link or a.closed_link for a in rep.robot.arms.values())
+    summary["worst_findings"] = listed + [dict(g, rule="grasp") for g in grasps if g["flag"]]
     return lines, summary
 
 

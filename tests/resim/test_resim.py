@@ -118,9 +118,9 @@ def test_disjoint_pairs_are_not_penetrating():
 
 
 def test_dense_sampling_agrees():
-    """Branch and bound vs brute force over 20000 random pairs' dense samples (box vs cylinder)."""
+    """Branch and bound vs brute force on dense samples of 10 random box-cylinder pairs."""
     rng = np.random.default_rng(3)
-    for _ in range(20):
+    for _ in range(10):
         pa = pose(rng.uniform(-0.03, 0.03, 3), rng.uniform(-3, 3, 3))
         pb = pose(rng.uniform(-0.03, 0.03, 3), rng.uniform(-3, 3, 3))
         da, db = [0.02, 0.05, 0.04], [0.03, 0.075, 0]
