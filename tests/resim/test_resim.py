@@ -209,7 +209,7 @@ def run_plan(tmp_path, objects, points, grasp_t, extra=(), robot_yaml=None, acti
     out = tmp_path / "summary.json"
     import resim
     rc = resim.main([str(tmp_path / "scene.yaml"), str(tmp_path / "plan.json"), "--json", str(out),
-                     "--robot-dir", os.path.join(ROOT, "data", "robots"), *extra])
+                     "--robot-dir", os.path.join(ROOT, "data", "robots"), "--dt", "0.01", *extra])
     return rc, (json.loads(out.read_text()) if out.exists() else None)
 
 
@@ -314,7 +314,7 @@ def test_hand_preshapes_follow_close_t(tmp_path):
     # open until grasp_t: the open ball at the TCP ends at the object centre
     rc, s = run_plan(tmp_path, objects, points, grasp_t, robot_yaml=robot)
     assert rc == 1 and s["own_approach_samples"] > 0 and s["own_elsewhere_samples"] == 0
-    assert 25.0 / (1 + geo.REL) - 0.01 <= s["own_approach_worst_mm"] <= 25.0 + 0.01   # ball centred: 10 + 15 mm
+    assert 23.5 <= s["own_approach_worst_mm"] <= 25.0 + 0.01   # ball centred: 10 + 15 mm, 10 ms before
     # closed 1 s early (TCP still 10 cm out): the open ball is gone, the closed one is clear
     rc, s = run_plan(tmp_path, objects, points, grasp_t, robot_yaml=robot, action={"close_t": grasp_t - 1.0})
     assert rc == 0 and s["own_actions"] == 0, s
