@@ -318,3 +318,29 @@ def test_hand_preshapes_follow_close_t(tmp_path):
     # closed 1 s early (TCP still 10 cm out): the open ball is gone, the closed one is clear
     rc, s = run_plan(tmp_path, objects, points, grasp_t, robot_yaml=robot, action={"close_t": grasp_t - 1.0})
     assert rc == 0 and s["own_actions"] == 0, s
+
+
+def test_planar_link2_in_its_own_palm_is_a_self_collision(tmp_path):
+    """Links two joints apart are checked: fig1_planar's fold (joint2 2.81, joint3 -2.64)."""
+    far = np.eye(4)
+    far[:3, 3] = [0.9, -0.5, 0.03]
+    fold = [HOME[0], 2.81, -2.64]
+    points = [(0.0, HOME), (3.0, fold), (4.0, fold)]
+    rc, s = run_plan(tmp_path, [box_at("O1", far)], points, 4.0)
+    assert rc == 1 and s["self_samples"] > 0 and s["self_worst_mm"] > 5
+    assert {f["b"] for f in s["worst_findings"] if f["rule"] == "self"} >= {"R1_palm"}
+
+
+def test_carried_object_into_a_standing_one(tmp_path):
+    points, grasp_t = straight_approach()
+    swing = [GRASP_Q[0] - 0.5, GRASP_Q[1], GRASP_Q[2]]
+    points = points + [(grasp_t + 1.0, GRASP_Q), (grasp_t + 3.0, swing)]
+    o1 = box_at("O1", tcp_at(GRASP_Q), 0.03)
+    # where O1 would be carried at the end of the swing, 2 cm short of it along the swing
+    end = tcp_at(swing)
+    mid = tcp_at([GRASP_Q[0] - 0.45, GRASP_Q[1], GRASP_Q[2]])
+    o2 = box_at("O2", end, 0.03)
+    o2["xyz"] = [float(mid[0, 3]), float(mid[1, 3]), 0.03]
+    rc, s = run_plan(tmp_path, [o1, o2], points, grasp_t)
+    assert rc == 1 and s["carried_samples"] > 0 and s["carried_worst_mm"] > 10, s
+    assert s["own_actions"] == 0
