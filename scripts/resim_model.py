@@ -153,7 +153,13 @@ class Arm:
         self.exclusions = {frozenset(p) for p in spec.get("self_collision_exclusions", []) or []}
         pre = spec.get("hand_preshapes") or {}
         self.open_link, self.closed_link = pre.get("open"), pre.get("closed")
+        for link in (self.base_link, self.tcp_link, self.open_link, self.closed_link):
+            if link is not None and link not in robot.group_of:
+                raise InputError(f"arm {name}: no link {link} in the URDF")
         self.links = robot.subtree(self.base_link)
+        for link in (self.tcp_link, self.open_link, self.closed_link):
+            if link is not None and link not in self.links:
+                raise InputError(f"arm {name}: {link} is not moved by the arm")
         last = self.joints[-1].name
         self.hand_links = {l for l in self.links if robot.group_of[l] == last}
 
