@@ -344,3 +344,12 @@ def test_carried_object_into_a_standing_one(tmp_path):
     rc, s = run_plan(tmp_path, [o1, o2], points, grasp_t)
     assert rc == 1 and s["carried_samples"] > 0 and s["carried_worst_mm"] > 10, s
     assert s["own_actions"] == 0
+
+
+def test_arm_into_the_other_arm(tmp_path):
+    far = np.eye(4)
+    far[:3, 3] = [0.9, -0.5, 0.03]
+    reach = [-math.pi / 2, 0.0, 0.0]          # R1 stretched over R2's base and folded home
+    points = [(0.0, HOME), (3.0, reach), (4.0, reach)]
+    rc, s = run_plan(tmp_path, [box_at("O1", far)], points, 4.0)
+    assert rc == 1 and s["arm-arm_samples"] > 0 and s["arm-arm_worst_mm"] > 10
