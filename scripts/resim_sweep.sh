@@ -49,7 +49,7 @@ for scene in "${scenes[@]}"; do
     nice -n 10 timeout 600 "$duet" plan "$scene" --planner "$planner" --json "$plan" >/dev/null 2>"$tmp/plan.err"
     rc=$?
     if ((rc != 0)); then
-      line+="  $planner: rc $rc"
+      ((rc == 1)) && line+="  $planner: no solution" || line+="  $planner: plan rc $rc"
       echo "{\"planner\": \"$planner\", \"scene\": \"$name\", \"solved\": false}" >"$tmp/$name.$planner.res.json"
       continue
     fi
