@@ -1,6 +1,7 @@
 #!/bin/sh
 # The paper's experiments, end to end through the CLI.
-#  1. Each shipped scene plans (exit 0) with both planners and the plan validates (exit 0).
+#  1. Each shipped scene plans (exit 0) with both planners, the plan validates (exit 0) and
+#     re-simulates clean under scripts/resim.py; mcr gives the paper's steps.
 #  2. The abstract problems of Fig. 1 and Experiments 1 and 2 print the paper's step tables.
 # Usage: experiments_test.sh DUET_BINARY SOURCE_DIR
 set -u
@@ -32,7 +33,33 @@ for scene in fig1_planar experiment1 experiment2; do
     else
       fail "$scene/$planner: duet validate exited $rc: $(cat "$tmp/out")"
     fi
+    # The independent re-simulation (its own URDF reading, kinematics and geometry).
+    /usr/bin/python3 "$src/scripts/resim.py" "$file" "$plan" --robot-dir "$src/data/robots" \
+      >"$tmp/resim" 2>&1
+    rc=$?
+    if [ "$rc" -eq 0 ]; then
+      echo "ok: $scene/$planner re-simulates clean: $(grep SUMMARY "$tmp/resim" | cut -c1-120)"
+    else
+      fail "$scene/$planner: resim.py exited $rc: $(tail -5 "$tmp/resim")"
+    fi
   done
+  # The paper's step sequence from mcr (the default planner).
+  got=$("$duet" plan "$file" | awk '/^[0-9]+ /{print $1, $2, $3, $4, $5}' | sed 's/ [0-9.]*$//')
+  case $scene in
+    experiment1) want="1 remove O7 remove O4
+2 remove O3 remove O5
+3 grasp O2 grasp O1" ;;
+    experiment2) want="1 remove O6 remove O4
+2 grasp O2 grasp O1" ;;
+    fig1_planar) want="1 remove O4 -
+2 grasp O1 grasp O2" ;;
+  esac
+  if [ "$got" = "$want" ]; then
+    echo "ok: $scene gives the paper's steps"
+  else
+    fail "$scene: steps"
+    printf 'expected:\n%s\ngot:\n%s\n' "$want" "$got"
+  fi
 done
 
 # Step tables: "step R1 R2" rows, whitespace-normalised.
