@@ -91,10 +91,9 @@ std::vector<double> bodyLever(const robot::ArmModel& model, const robot::Collisi
   std::vector<double> lever(static_cast<std::size_t>(model.dof()), 0.0);
   const auto& link = model.links[static_cast<std::size_t>(body.link)];
   for (int j = 0; j <= link.joint && j < model.dof(); ++j)
-    lever[static_cast<std::size_t>(j)] = chainLength(model, j, link.joint) +
-                                         link.offset.translation().norm() +
-                                         body.origin.translation().norm() +
-                                         detail::shapeExtent(body.shape);
+    lever[static_cast<std::size_t>(j)] =
+        chainLength(model, j, link.joint) + link.offset.translation().norm() +
+        body.origin.translation().norm() + detail::shapeExtent(body.shape);
   return lever;
 }
 
@@ -206,8 +205,8 @@ struct ArmData {
   std::vector<Body> parked;  // the other arm's bodies at its home (other_arm_at_home)
   Aabb parked_box;
   std::vector<std::vector<double>> lever;  // per body, per joint (bodyLever)
-  std::vector<double> tcp_lever;              // per joint (tcpLever)
-  std::vector<int> body_joint;                // per body: the last joint moving it (-1: none)
+  std::vector<double> tcp_lever;           // per joint (tcpLever)
+  std::vector<int> body_joint;             // per body: the last joint moving it (-1: none)
   /// Bodies moved by the same joints (rigid together, e.g. the hand), with their joint box:
   /// one box test rejects the whole group.
   struct Group {
@@ -229,16 +228,16 @@ struct ArmData {
   std::vector<SelfGroup> self_groups;  // self_pairs grouped by (i, group of j)
   /// Per group: how far any of its points can move over the step (stepSweeps).
   std::vector<double> group_sweep;
-  double max_sweep = 0.0;                     // the largest sweep, the carried object's included
+  double max_sweep = 0.0;  // the largest sweep, the carried object's included
   double carried_sweep = 0.0;
-  std::vector<double> self_sweep;     // per self pair: bound on the bodies' relative displacement
-  std::vector<double> carried_rel;    // per body: the carried object's, relative to the body
+  std::vector<double> self_sweep;   // per self pair: bound on the bodies' relative displacement
+  std::vector<double> carried_rel;  // per body: the carried object's, relative to the body
   // certifyMotion's lever state (startSweeps, stepSweeps)
-  std::vector<double> travel;                     // per joint: |b - a|
+  std::vector<double> travel;  // per joint: |b - a|
   bool carrying = false;
   std::vector<double> carried_lever, carried_growth;  // per joint
-  std::vector<double> growth;          // per group, per joint
-  std::vector<double> suffix;          // per group, per joint + 1 (stepSweeps)
+  std::vector<double> growth;                         // per group, per joint
+  std::vector<double> suffix;                         // per group, per joint + 1 (stepSweeps)
   std::array<Eigen::Vector3d, robot::kMaxArmDof> axis_org, axis_dir;  // posed joint axes
   /// Per body: its bounding capsule lies on the axis of the joint after its own, so that
   /// joint turns it into itself (relative to bodies it carries, distances do not change).
@@ -276,7 +275,8 @@ struct CollisionWorld::Impl {
     }
     thread_local fcl::CollisionResultd result;  // one per arm thread
     result.clear();
-    return fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, result) > 0;
+    return fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, result) >
+           0;
   }
 
   /// The hand is closed exactly while it carries something.
@@ -443,14 +443,15 @@ struct CollisionWorld::Impl {
     // The separating axis through the capsules' nearest points, with the shapes' own supports.
     if (axes > 1e-12) {
       const Eigen::Vector3d n = (cx - cy) / axes;
-      lb = std::max(lb, -detail::support(x.shape, x.world(), -n) -
-                            detail::support(y.shape, y.world(), n));
+      lb = std::max(
+          lb, -detail::support(x.shape, x.world(), -n) - detail::support(y.shape, y.world(), n));
       if (lb > margin) return lb;
     }
     // FCL only to decide a contact, not for a longer step.
     thread_local fcl::CollisionResultd contact;
     contact.clear();
-    if (fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, contact) > 0)
+    if (fcl::collide(x.geometry.get(), x.world(), y.geometry.get(), y.world(), request, contact) >
+        0)
       return -1.0;
     thread_local fcl::DistanceResultd dist;
     dist.clear();
@@ -461,7 +462,8 @@ struct CollisionWorld::Impl {
     const double len = n.norm();
     if (!(len > 1e-12)) return -1.0;
     n /= len;
-    const double sep = -detail::support(y.shape, y.world(), -n) - detail::support(x.shape, x.world(), n);
+    const double sep =
+        -detail::support(y.shape, y.world(), -n) - detail::support(x.shape, x.world(), n);
     return sep > margin ? std::max(lb, sep) : -1.0;
   }
 
@@ -483,8 +485,7 @@ struct CollisionWorld::Impl {
   /// the second by how far the earlier joints between turn z. Directions tried: between the
   /// capsules' nearest points, and y's face plane farthest from x. Returns the largest step
   /// they prove (0: none separates).
-  double directionalStep(ArmData& d, const Body& x, const Body& y, const Approach& m,
-                         double span) {
+  double directionalStep(ArmData& d, const Body& x, const Body& y, const Approach& m, double span) {
     // Candidate directions first: the extreme points are needed only for those that separate.
     std::array<Eigen::Vector3d, 2> dirs;
     int n_dirs = 0;
@@ -507,7 +508,8 @@ struct CollisionWorld::Impl {
     pts[1] = x.b;
     bool capsule_clears = false;
     for (int c = 0; c < n_dirs; ++c) {
-      sy[static_cast<std::size_t>(c)] = detail::support(y.shape, y.world(), dirs[static_cast<std::size_t>(c)]);
+      sy[static_cast<std::size_t>(c)] =
+          detail::support(y.shape, y.world(), dirs[static_cast<std::size_t>(c)]);
       const auto& n = dirs[static_cast<std::size_t>(c)];
       capsule_clears |= std::min(n.dot(x.a), n.dot(x.b)) - radius > sy[static_cast<std::size_t>(c)];
     }
@@ -570,7 +572,8 @@ struct CollisionWorld::Impl {
       }
       double best = span;
       for (int p = 0; p < n_pts && best > step; ++p) {
-        const double gap = n.dot(pts[static_cast<std::size_t>(p)]) - radius - sy[static_cast<std::size_t>(c)];
+        const double gap =
+            n.dot(pts[static_cast<std::size_t>(p)]) - radius - sy[static_cast<std::size_t>(c)];
         if (!(gap > 0.0)) {
           best = 0.0;
           break;
@@ -606,8 +609,7 @@ struct CollisionWorld::Impl {
       // fixed distance) always try it, an obstacle only when it limited the previous step too.
       const auto key = std::make_pair(&x, &y);
       double f = c / sweep;
-      if (m.relative || key == d.last_limiter)
-        f = std::max(f, directionalStep(d, x, y, m, limit));
+      if (m.relative || key == d.last_limiter) f = std::max(f, directionalStep(d, x, y, m, limit));
       if (f < step) {
         step = f;
         d.limiter = key;
@@ -635,7 +637,8 @@ struct CollisionWorld::Impl {
       for (std::size_t k = 0; k < d.groups.size(); ++k) {
         if (far(detail::aabbGapSquared(d.groups[k].box, y.box), d.group_sweep[k])) continue;
         for (int i : d.groups[k].members)
-          if (!(excluded && excluded[static_cast<std::size_t>(i) * static_cast<std::size_t>(n_cells)]) &&
+          if (!(excluded &&
+                excluded[static_cast<std::size_t>(i) * static_cast<std::size_t>(n_cells)]) &&
               pair(d.bodies[i], y, d.group_sweep[k],
                    bodyApproach(static_cast<std::size_t>(i), 0, -1)))
             return true;
@@ -674,9 +677,9 @@ struct CollisionWorld::Impl {
         for (std::size_t i = 0; i < d.bodies.size() && !fixed; ++i)
           if (!d.holds[i]) {
             const auto [first, skip] = after(i);
-            fixed = pair(*d.carried, d.bodies[i], d.carried_rel[i],
-                         Approach{d.carried_growth.data(), first, d.tip_joint, skip,
-                                  carried_index, true});
+            fixed = pair(
+                *d.carried, d.bodies[i], d.carried_rel[i],
+                Approach{d.carried_growth.data(), first, d.tip_joint, skip, carried_index, true});
           }
       out.fixed_collision = fixed;
     }
@@ -691,8 +694,8 @@ struct CollisionWorld::Impl {
   /// Per motion a -> b: the joints' travel and, per group (and the carried object) and joint,
   /// how fast a point's distance from that joint's axis can change (the levers of the joints
   /// after it).
-  void startSweeps(ArmId arm, const JointVector& a,
-                   const JointVector& b, bool carrying, double carried_extra) {
+  void startSweeps(ArmId arm, const JointVector& a, const JointVector& b, bool carrying,
+                   double carried_extra) {
     ArmData& d = *arms[arm];
     const auto dof = static_cast<std::size_t>(a.size());
     d.travel.resize(dof);
@@ -734,8 +737,7 @@ struct CollisionWorld::Impl {
     // suffix[j]: displacement bound through joints j.. (0 past the last joint moving it), for
     // points within `radius` of the segment pa-pb.
     const auto levers = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, double radius,
-                            int last, const double* lever, const double* growth,
-                            double* suffix) {
+                            int last, const double* lever, const double* growth, double* suffix) {
       double acc = 0.0;
       const auto top = static_cast<std::size_t>(std::min<int>(last + 1, static_cast<int>(dof)));
       std::fill(suffix + top, suffix + stride, 0.0);
@@ -761,20 +763,20 @@ struct CollisionWorld::Impl {
       d.group_sweep[g] = levers(c, c, group.radius, group.joint, group.lever.data(),
                                 d.growth.data() + g * dof, d.suffix.data() + g * stride);
     }
-    d.carried_sweep = d.carrying && d.carried
-                          ? levers(d.carried->a, d.carried->b, d.carried->bound.radius,
-                                   d.tip_joint, d.carried_lever.data(), d.carried_growth.data(),
-                                   d.carried_suffix.data())
-                          : 0.0;
-    if (!(d.carrying && d.carried)) std::fill(d.carried_suffix.begin(), d.carried_suffix.end(), 0.0);
+    d.carried_sweep =
+        d.carrying && d.carried
+            ? levers(d.carried->a, d.carried->b, d.carried->bound.radius, d.tip_joint,
+                     d.carried_lever.data(), d.carried_growth.data(), d.carried_suffix.data())
+            : 0.0;
+    if (!(d.carrying && d.carried))
+      std::fill(d.carried_suffix.begin(), d.carried_suffix.end(), 0.0);
     // Two bodies of the arm move relative to each other only through the joints after the
     // last joint they share, so their relative displacement sums only those joints' levers.
     for (std::size_t k = 0; k < d.self_pairs.size(); ++k) {
       const auto [p, q] = d.self_pairs[k];
       const auto after = static_cast<std::size_t>(std::min(d.body_joint[p], d.body_joint[q]) + 1);
-      d.self_sweep[k] =
-          d.suffix[static_cast<std::size_t>(d.group_of[p]) * stride + after] +
-          d.suffix[static_cast<std::size_t>(d.group_of[q]) * stride + after];
+      d.self_sweep[k] = d.suffix[static_cast<std::size_t>(d.group_of[p]) * stride + after] +
+                        d.suffix[static_cast<std::size_t>(d.group_of[q]) * stride + after];
     }
     for (std::size_t i = 0; i < d.bodies.size(); ++i)
       d.carried_rel[i] = d.carried_suffix[static_cast<std::size_t>(d.body_joint[i] + 1)];
@@ -865,111 +867,112 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
                         "collision world: body '" + b.name + "' of arm " + model.name +
                             " names no link of the arm");
     m.arms[a] = &m.preshapes[a][0];
-  for (int h = 0; h < 2; ++h) {
-    ArmData& d = m.preshapes[a][h];
-    // The model's bodies in this preshape, and the model's body index -> d.bodies index.
-    const robot::HandPreshape absent = h == 0 ? robot::HandPreshape::Closed
-                                              : robot::HandPreshape::Open;
-    std::vector<const robot::CollisionBody*> kept;
-    std::vector<int> index_of(model.bodies.size(), -1);
-    for (std::size_t i = 0; i < model.bodies.size(); ++i)
-      if (model.bodies[i].preshape != absent) {
-        index_of[i] = static_cast<int>(kept.size());
-        kept.push_back(&model.bodies[i]);
+    for (int h = 0; h < 2; ++h) {
+      ArmData& d = m.preshapes[a][h];
+      // The model's bodies in this preshape, and the model's body index -> d.bodies index.
+      const robot::HandPreshape absent =
+          h == 0 ? robot::HandPreshape::Closed : robot::HandPreshape::Open;
+      std::vector<const robot::CollisionBody*> kept;
+      std::vector<int> index_of(model.bodies.size(), -1);
+      for (std::size_t i = 0; i < model.bodies.size(); ++i)
+        if (model.bodies[i].preshape != absent) {
+          index_of[i] = static_cast<int>(kept.size());
+          kept.push_back(&model.bodies[i]);
+        }
+      d.joint_frames.assign(static_cast<std::size_t>(model.dof()), Pose::Identity());
+      d.base_pose = model.base_pose;
+      if (model.tip >= 0) {
+        const auto& tip = model.links[static_cast<std::size_t>(model.tip)];
+        d.tip_joint = tip.joint;
+        d.joint_T_tcp = tip.offset * model.tip_to_tcp;
       }
-    d.joint_frames.assign(static_cast<std::size_t>(model.dof()), Pose::Identity());
-    d.base_pose = model.base_pose;
-    if (model.tip >= 0) {
-      const auto& tip = model.links[static_cast<std::size_t>(model.tip)];
-      d.tip_joint = tip.joint;
-      d.joint_T_tcp = tip.offset * model.tip_to_tcp;
-    }
-    d.sample = JointVector::Zero(model.dof());
-    const int n_bodies = static_cast<int>(kept.size());
-    for (const robot::CollisionBody* bp : kept) {
-      const auto& b = *bp;
-      // Placed on its link's joint frame directly: no link poses per check.
-      const auto& link = model.links[static_cast<std::size_t>(b.link)];
-      d.bodies.push_back(makeBody(b.name, b.shape, 0.0, link.joint, link.offset * b.origin));
-      // The hand: every link the last joint moves rigidly (the flange, palm, fingers, TCP).
-      const int joint = model.links[b.link].joint;
-      d.holds.push_back(model.dof() > 0 && joint == model.dof() - 1);
-      d.closed_only.push_back(b.preshape == robot::HandPreshape::Closed);
-    }
-    d.cell_excluded.assign(static_cast<std::size_t>(n_bodies) * n_cells, 0);
-    const auto in_model = [&](int i) {
-      return i >= 0 && i < static_cast<int>(model.bodies.size());
-    };
-    for (const auto& [body, cell] : model.cell_exclusions) {
-      DUET_THROW_UNLESS(in_model(body) && cell >= 0 && cell < n_cells,
-                        "collision world: arm " + model.name + ": cell exclusion out of range");
-      if (index_of[body] >= 0) d.cell_excluded[index_of[body] * n_cells + cell] = 1;
-    }
-    for (const auto& [i, j] : model.self_pairs) {
-      DUET_THROW_UNLESS(in_model(i) && in_model(j),
-                        "collision world: arm " + model.name + ": self pair out of range");
-      if (index_of[i] >= 0 && index_of[j] >= 0) d.self_pairs.emplace_back(index_of[i], index_of[j]);
-    }
-    for (const auto& o : scene.objects) {
-      d.carried_bodies.push_back(makeBody(o.id, o.shape, 0.0, -1, o.pose));
-      d.lifted_bodies.push_back(makeBody(o.id, o.shape, settings.attached_tolerance, -1, o.pose));
-    }
-    for (const robot::CollisionBody* bp : kept) {
-      const auto& b = *bp;
-      d.lever.push_back(bodyLever(model, b));
-      d.body_joint.push_back(model.links[static_cast<std::size_t>(b.link)].joint);
-    }
-    for (int i = 0; i < n_bodies; ++i) {
-      const int next = d.body_joint[static_cast<std::size_t>(i)] + 1;
-      bool on = false;
-      if (next < model.dof()) {
-        const auto& jn = model.joints[static_cast<std::size_t>(next)];
-        const Eigen::Vector3d p = jn.origin.translation(), z = jn.origin.linear() * jn.axis;
-        const Body& body = d.bodies[static_cast<std::size_t>(i)];
-        on = body.shape.type != ShapeType::Box &&  // the others are symmetric about that segment
-             (body.link_a - p).cross(z).norm() < 1e-9 && (body.link_b - p).cross(z).norm() < 1e-9;
+      d.sample = JointVector::Zero(model.dof());
+      const int n_bodies = static_cast<int>(kept.size());
+      for (const robot::CollisionBody* bp : kept) {
+        const auto& b = *bp;
+        // Placed on its link's joint frame directly: no link poses per check.
+        const auto& link = model.links[static_cast<std::size_t>(b.link)];
+        d.bodies.push_back(makeBody(b.name, b.shape, 0.0, link.joint, link.offset * b.origin));
+        // The hand: every link the last joint moves rigidly (the flange, palm, fingers, TCP).
+        const int joint = model.links[b.link].joint;
+        d.holds.push_back(model.dof() > 0 && joint == model.dof() - 1);
+        d.closed_only.push_back(b.preshape == robot::HandPreshape::Closed);
       }
-      d.on_next_axis.push_back(on);
-    }
-    d.tcp_lever = tcpLever(model);
-    for (int i = 0; i < n_bodies; ++i) {
-      std::size_t g = 0;
-      while (g < d.groups.size() && d.body_joint[d.groups[g].members.front()] != d.body_joint[i])
-        ++g;
-      if (g == d.groups.size()) d.groups.push_back({});
-      d.groups[g].members.push_back(i);
-      d.group_of.push_back(static_cast<int>(g));
-    }
-    for (auto& group : d.groups) {
-      group.joint = d.body_joint[static_cast<std::size_t>(group.members.front())];
-      Aabb ends;
-      for (int i : group.members) {
-        ends.extend({d.bodies[i].link_a, d.bodies[i].link_a});
-        ends.extend({d.bodies[i].link_b, d.bodies[i].link_b});
+      d.cell_excluded.assign(static_cast<std::size_t>(n_bodies) * n_cells, 0);
+      const auto in_model = [&](int i) {
+        return i >= 0 && i < static_cast<int>(model.bodies.size());
+      };
+      for (const auto& [body, cell] : model.cell_exclusions) {
+        DUET_THROW_UNLESS(in_model(body) && cell >= 0 && cell < n_cells,
+                          "collision world: arm " + model.name + ": cell exclusion out of range");
+        if (index_of[body] >= 0) d.cell_excluded[index_of[body] * n_cells + cell] = 1;
       }
-      group.center = 0.5 * (ends.lo + ends.hi);
-      group.lever.assign(static_cast<std::size_t>(model.dof()), 0.0);
-      for (int i : group.members) {
-        const Body& body = d.bodies[i];
-        group.radius = std::max(group.radius, std::max((body.link_a - group.center).norm(),
-                                                       (body.link_b - group.center).norm()) +
-                                                  body.bound.radius);
-        for (std::size_t j = 0; j < group.lever.size(); ++j)
-          group.lever[j] = std::max(group.lever[j], d.lever[i][j]);
+      for (const auto& [i, j] : model.self_pairs) {
+        DUET_THROW_UNLESS(in_model(i) && in_model(j),
+                          "collision world: arm " + model.name + ": self pair out of range");
+        if (index_of[i] >= 0 && index_of[j] >= 0)
+          d.self_pairs.emplace_back(index_of[i], index_of[j]);
       }
+      for (const auto& o : scene.objects) {
+        d.carried_bodies.push_back(makeBody(o.id, o.shape, 0.0, -1, o.pose));
+        d.lifted_bodies.push_back(makeBody(o.id, o.shape, settings.attached_tolerance, -1, o.pose));
+      }
+      for (const robot::CollisionBody* bp : kept) {
+        const auto& b = *bp;
+        d.lever.push_back(bodyLever(model, b));
+        d.body_joint.push_back(model.links[static_cast<std::size_t>(b.link)].joint);
+      }
+      for (int i = 0; i < n_bodies; ++i) {
+        const int next = d.body_joint[static_cast<std::size_t>(i)] + 1;
+        bool on = false;
+        if (next < model.dof()) {
+          const auto& jn = model.joints[static_cast<std::size_t>(next)];
+          const Eigen::Vector3d p = jn.origin.translation(), z = jn.origin.linear() * jn.axis;
+          const Body& body = d.bodies[static_cast<std::size_t>(i)];
+          on = body.shape.type != ShapeType::Box &&  // the others are symmetric about that segment
+               (body.link_a - p).cross(z).norm() < 1e-9 && (body.link_b - p).cross(z).norm() < 1e-9;
+        }
+        d.on_next_axis.push_back(on);
+      }
+      d.tcp_lever = tcpLever(model);
+      for (int i = 0; i < n_bodies; ++i) {
+        std::size_t g = 0;
+        while (g < d.groups.size() && d.body_joint[d.groups[g].members.front()] != d.body_joint[i])
+          ++g;
+        if (g == d.groups.size()) d.groups.push_back({});
+        d.groups[g].members.push_back(i);
+        d.group_of.push_back(static_cast<int>(g));
+      }
+      for (auto& group : d.groups) {
+        group.joint = d.body_joint[static_cast<std::size_t>(group.members.front())];
+        Aabb ends;
+        for (int i : group.members) {
+          ends.extend({d.bodies[i].link_a, d.bodies[i].link_a});
+          ends.extend({d.bodies[i].link_b, d.bodies[i].link_b});
+        }
+        group.center = 0.5 * (ends.lo + ends.hi);
+        group.lever.assign(static_cast<std::size_t>(model.dof()), 0.0);
+        for (int i : group.members) {
+          const Body& body = d.bodies[i];
+          group.radius = std::max(group.radius, std::max((body.link_a - group.center).norm(),
+                                                         (body.link_b - group.center).norm()) +
+                                                    body.bound.radius);
+          for (std::size_t j = 0; j < group.lever.size(); ++j)
+            group.lever[j] = std::max(group.lever[j], d.lever[i][j]);
+        }
+      }
+      for (const auto& [i, j] : d.self_pairs) {
+        const int g = d.group_of[j];
+        auto it = std::find_if(d.self_groups.begin(), d.self_groups.end(),
+                               [&](const auto& sg) { return sg.i == i && sg.group == g; });
+        if (it == d.self_groups.end()) it = d.self_groups.insert(d.self_groups.end(), {i, g, {}});
+        it->js.push_back(j);
+      }
+      d.reach.assign(d.bodies.size() + 2, {});
+      d.reach_at.assign(d.bodies.size() + 2, 0);
+      d.carried_rel.assign(d.bodies.size(), 0.0);
+      d.self_sweep.assign(d.self_pairs.size(), 0.0);
     }
-    for (const auto& [i, j] : d.self_pairs) {
-      const int g = d.group_of[j];
-      auto it = std::find_if(d.self_groups.begin(), d.self_groups.end(),
-                             [&](const auto& sg) { return sg.i == i && sg.group == g; });
-      if (it == d.self_groups.end()) it = d.self_groups.insert(d.self_groups.end(), {i, g, {}});
-      it->js.push_back(j);
-    }
-    d.reach.assign(d.bodies.size() + 2, {});
-    d.reach_at.assign(d.bodies.size() + 2, 0);
-    d.carried_rel.assign(d.bodies.size(), 0.0);
-    d.self_sweep.assign(d.self_pairs.size(), 0.0);
-  }
   }
   if (settings.other_arm_at_home) {
     for (int a = 0; a < kNumArms; ++a) {

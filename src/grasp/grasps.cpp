@@ -230,7 +230,8 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
         fail(kPregrasp, why);
         continue;
       }
-      const collision::CheckResult approach = world.checkMotion(arm, *pre, q, settings.motion_resolution);
+      const collision::CheckResult approach =
+          world.checkMotion(arm, *pre, q, settings.motion_resolution);
       if (approach.fixed_collision) {
         fail(kPregrasp, "the approach pregrasp->grasp has a fixed collision");
         continue;

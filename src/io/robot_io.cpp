@@ -222,10 +222,10 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
                  const UrdfTree& tree) {
   const std::string where = "arms." + arm_name;
   if (!node.IsMap()) fail(reader.file, node, where, "expected a map, got " + describe(node));
-  reader.allowOnly(node, where,
-                   {"base_link", "tip_link", "tcp_link", "home", "drop", "ur_kinematics",
-                    "max_acceleration", "self_collision_exclusions", "cell_exclusions",
-                    "hand_preshapes"});
+  reader.allowOnly(
+      node, where,
+      {"base_link", "tip_link", "tcp_link", "home", "drop", "ur_kinematics", "max_acceleration",
+       "self_collision_exclusions", "cell_exclusions", "hand_preshapes"});
   ArmModel arm;
   arm.name = arm_name;
   const YAML::Node base_node = reader.required(node, where, "base_link");
@@ -330,8 +330,8 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
   // while it is closed. Both links must move with the hand.
   if (const YAML::Node pre = node["hand_preshapes"]) {
     const std::string key = where + ".hand_preshapes";
-    if (!pre.IsMap()) fail(reader.file, pre, key, "expected {open: LINK, closed: LINK}, got " +
-                                                      describe(pre));
+    if (!pre.IsMap())
+      fail(reader.file, pre, key, "expected {open: LINK, closed: LINK}, got " + describe(pre));
     reader.allowOnly(pre, key, {"open", "closed"});
     const int tip_joint = arm.links[static_cast<std::size_t>(arm.tip)].joint;
     std::array<int, 2> links{};
@@ -345,8 +345,7 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
              "link '" + link + "' is not a link of arm " + arm_name +
                  " rigidly attached to tip link '" + arm.tip_link + "'");
     }
-    if (links[0] == links[1])
-      fail(reader.file, pre, key, "open and closed name the same link");
+    if (links[0] == links[1]) fail(reader.file, pre, key, "open and closed name the same link");
     for (auto& body : arm.bodies) {
       if (body.link == links[0]) body.preshape = robot::HandPreshape::Open;
       if (body.link == links[1]) body.preshape = robot::HandPreshape::Closed;
@@ -394,7 +393,7 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
       const auto& bb = arm.bodies[static_cast<std::size_t>(b)];
       const auto& la = arm.links[static_cast<std::size_t>(ba.link)];
       const auto& lb = arm.links[static_cast<std::size_t>(bb.link)];
-      if (la.joint == lb.joint) continue;                             // rigidly joined
+      if (la.joint == lb.joint) continue;                          // rigidly joined
       if (la.parent == bb.link || lb.parent == ba.link) continue;  // parent and child
       if (excluded.count({la.name, lb.name})) continue;
       if (ba.preshape != bb.preshape && ba.preshape != robot::HandPreshape::Any &&

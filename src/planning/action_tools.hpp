@@ -63,7 +63,9 @@ collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVecto
 class QueryMeter {
  public:
   QueryMeter(PlanningWorld& world, ArmId arm)
-      : world_(world), arm_(arm), t0_(std::chrono::steady_clock::now()),
+      : world_(world),
+        arm_(arm),
+        t0_(std::chrono::steady_clock::now()),
         c0_(world.collisionChecks(arm)) {}
   MotionResult operator()(MotionResult& result) const {
     result.stats.time_s =

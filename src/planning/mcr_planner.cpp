@@ -152,7 +152,7 @@ struct McrPlanner::Impl {
   PlanningWorld& world;
   std::array<Roadmap, kNumArms> roadmaps;
   std::array<std::vector<ObjectCache>, kNumArms> objects;
-  std::array<McrSearcher, kNumArms> searchers;  // per arm: arms may be queried concurrently
+  std::array<McrSearcher, kNumArms> searchers;   // per arm: arms may be queried concurrently
   std::array<LayerCosts, kNumArms> layer_costs;  // per arm: the current query's heuristic
 
   Impl(const PlannerSettings& s, PlanningWorld& w) : settings(s), world(w) {
@@ -184,8 +184,8 @@ struct McrPlanner::Impl {
   }
 
   /// The k nearest vertices of q among the first `limit` (ties by index), excluding `self`.
-  const std::vector<std::pair<double, int>>& nearest(Roadmap& rm, const JointVector& q,
-                                                     int limit, int self, int k_wanted = -1) {
+  const std::vector<std::pair<double, int>>& nearest(Roadmap& rm, const JointVector& q, int limit,
+                                                     int self, int k_wanted = -1) {
     auto& knn_scratch = rm.knn_scratch;
     knn_scratch.clear();
     for (int i = 0; i < limit; ++i) {
@@ -225,10 +225,9 @@ struct McrPlanner::Impl {
   }
 
   void evaluateRoadmapEdge(ArmId arm, Roadmap& rm, Edge& e) {
-    const auto r =
-        world.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
-                          rm.q[static_cast<std::size_t>(e.v)], settings.roadmap_resolution, nullptr,
-                          true);
+    const auto r = world.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
+                                     rm.q[static_cast<std::size_t>(e.v)],
+                                     settings.roadmap_resolution, nullptr, true);
     e.state = r.fixed_collision ? kInvalid : kValid;
     e.label = r.hits;
     rm.invalidations += e.state == kInvalid;
@@ -529,17 +528,23 @@ struct McrPlanner::Impl {
             h = kInf;
             for (std::size_t k = 0; k < oc->cands.size(); ++k)
               if (costs->pre[k] < kInf)
-                h = std::min(h, detail::distance(rm.q[v], oc->cands[k].cand.grasp.pregrasp) +
-                                    costs->pre[k]);
+                h = std::min(
+                    h, detail::distance(rm.q[v], oc->cands[k].cand.grasp.pregrasp) + costs->pre[k]);
           }
           return h;
         }
-        case kPre: return costs->pre[c];
-        case kGr: return costs->gr[c];
-        case kLift: return costs->lift[c];
-        case kB: return (*costs->b)[v] + costs->b_tail;
-        case kC: return (*costs->c)[v];
-        default: return 0.0;
+        case kPre:
+          return costs->pre[c];
+        case kGr:
+          return costs->gr[c];
+        case kLift:
+          return costs->lift[c];
+        case kB:
+          return (*costs->b)[v] + costs->b_tail;
+        case kC:
+          return (*costs->c)[v];
+        default:
+          return 0.0;
       }
     }
   };
@@ -623,8 +628,8 @@ struct McrPlanner::Impl {
   void ensureDropHome(ArmId arm, Roadmap& rm) {
     if (rm.dh_known) return;
     Graph g{*this, arm, rm, nullptr, ActionKind::Remove, 0, nullptr, &rm.q[0], {}};
-    const auto r = searchers[static_cast<std::size_t>(arm)].search(g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode,
-                                   settings.max_labels);
+    const auto r = searchers[static_cast<std::size_t>(arm)].search(
+        g, pack(kA, 0, 1), rm.vlabel[1], ObjectSet{}, settings.mcr_mode, settings.max_labels);
     rm.dh_known = true;
     rm.dh_free = r.found && r.cover.none();
     rm.dh_vertices.clear();
@@ -904,8 +909,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
         if (settings.shortcut)
           for (std::size_t j = b; j >= i + 2 && !cut; --j)
             if ((cut = detail::certifiedShortcut(world, q.arm, pts[i], pts[j], att, sr.cover, mask,
-                                                 settings.roadmap_resolution, cert_checks,
-                                                 label)))
+                                                 settings.roadmap_resolution, cert_checks, label)))
               next = j;
         if (!cut && !keepSegment(i, label, mask)) {
           redo = true;

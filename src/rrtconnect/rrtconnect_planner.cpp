@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <tuple>
 #include <limits>
 #include <mutex>
 #include <optional>
 #include <random>
+#include <tuple>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -98,8 +98,7 @@ struct Validity {
   int dof;
   ObjectSet forbidden;  // removable objects that invalidate always (the action's own, before it)
   bool ok(const collision::CheckResult& r) const {
-    return !r.fixed_collision && (r.hits & forbidden).none() &&
-           (!strict || (r.hits & keep).none());
+    return !r.fixed_collision && (r.hits & forbidden).none() && (!strict || (r.hits & keep).none());
   }
 };
 
@@ -319,8 +318,7 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
     // A path that fails certification is planned once more with other seeds.
     for (int attempt = 0; attempt < 2; ++attempt) {
       const std::uint64_t cseed = mix(mix(qseed, ci), static_cast<std::uint64_t>(attempt));
-      auto to_pre =
-          plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats, own);
+      auto to_pre = plan(q.arm, home, g.pregrasp, nullptr, keep, mix(cseed, 10), result.stats, own);
       if (!to_pre) break;
       // Remove: lift -> drop carrying, then drop -> home. Grasp: lift -> home carrying (the
       // target is held at home).
@@ -371,9 +369,9 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
       set.reset();
       for (std::size_t i = 0; i + 1 < path->waypoints.size() && !fixed; ++i) {
         const bool before = i < path->grasp_index;
-        const collision::Attachment* att = !path->carriedOn(i)         ? nullptr
+        const collision::Attachment* att = !path->carriedOn(i)      ? nullptr
                                            : i == path->grasp_index ? &c.lifting
-                                                                      : &c.attachment;
+                                                                    : &c.attachment;
         const auto r = detail::certify(world, q.arm, path->waypoints[i], path->waypoints[i + 1],
                                        att, cert_checks, before ? ~keep_before : ~keep);
         if (r.fixed_collision || (before && (r.hits & own).any())) {

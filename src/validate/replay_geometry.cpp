@@ -139,16 +139,16 @@ std::vector<double> leverBounds(const robot::ArmModel& arm, double carried_reach
   std::vector<double> lever(static_cast<std::size_t>(dof), 0.0);
   for (const auto& body : arm.bodies) {
     const auto& link = arm.links[static_cast<std::size_t>(body.link)];
-    const double beyond = (link.offset * body.origin).translation().norm() +
-                          boundingRadius(body.shape);
+    const double beyond =
+        (link.offset * body.origin).translation().norm() + boundingRadius(body.shape);
     for (int j = 0; j <= link.joint; ++j)
       lever[static_cast<std::size_t>(j)] =
           std::max(lever[static_cast<std::size_t>(j)], chain(j, link.joint) + beyond);
   }
   if (carried_reach > 0.0 && arm.tip >= 0) {
     const auto& tip = arm.links[static_cast<std::size_t>(arm.tip)];
-    const double beyond = tip.offset.translation().norm() + arm.tip_to_tcp.translation().norm() +
-                          carried_reach;
+    const double beyond =
+        tip.offset.translation().norm() + arm.tip_to_tcp.translation().norm() + carried_reach;
     for (int j = 0; j <= tip.joint; ++j)
       lever[static_cast<std::size_t>(j)] =
           std::max(lever[static_cast<std::size_t>(j)], chain(j, tip.joint) + beyond);

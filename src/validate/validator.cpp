@@ -97,9 +97,7 @@ class Replayer {
   }
   std::string stepLabel(std::size_t step) const { return "step " + std::to_string(step + 1); }
 
-  double growth(int level) const {
-    return 0.5 * settings_.sweep_tolerance / std::pow(4.0, level);
-  }
+  double growth(int level) const { return 0.5 * settings_.sweep_tolerance / std::pow(4.0, level); }
 
   void buildGeometry() {
     for (int level = 0; level < kLevels; ++level)  // moving bodies, grown (rule C, sampling)
@@ -324,8 +322,7 @@ class Replayer {
             const double after = k + 1 < n ? tr.t[k + 1] - tr.t[k] : 0.0;
             const double span = 0.5 * (before + after);
             if (span <= 0.0) continue;
-            const double accel =
-                std::abs(speed(k) - (k > 0 ? speed(k - 1) : 0.0)) / span;
+            const double accel = std::abs(speed(k) - (k > 0 ? speed(k - 1) : 0.0)) / span;
             if (accel > lim.max_acceleration * slack + 1e-6) {
               candidate(tr.t[k], where + joint + " accelerates at " + fmt(accel, 4) +
                                      " rad/s^2, limit " + fmt(lim.max_acceleration, 4) +
@@ -386,7 +383,8 @@ class Replayer {
         carried[st[a].carried].place(at);
         lifted_[st[a].carried].place(at);
         const Pose& stood = scene_.objects[st[a].carried].pose;
-        near_stand_[a] = (at.translation() - stood.translation()).norm() <= settings_.stand_tolerance;
+        near_stand_[a] =
+            (at.translation() - stood.translation()).norm() <= settings_.stand_tolerance;
       }
     }
     const auto label = [&](int a) {
@@ -436,7 +434,7 @@ class Replayer {
       }
     }
     const std::string both = stepLabel(std::max(st[0].action ? st[0].action->step : 0,
-                                                 st[1].action ? st[1].action->step : 0)) +
+                                                st[1].action ? st[1].action->step : 0)) +
                              ": ";
     for (std::size_t i = 0; i < arm_bodies[0].size(); ++i) {  // C3
       if (!exists(0, i, st[0].closed)) continue;
@@ -451,8 +449,8 @@ class Replayer {
       const Geom& c = carried[st[other].carried];
       for (std::size_t b = 0; b < arm_bodies[a].size(); ++b)
         if (exists(a, b, st[a].closed) && hit(arm_bodies[a][b], c))
-          return both + armName(a) + " body " + inQuotes(arm_bodies[a][b].name) +
-                 " hits object " + inQuotes(c.name) + " carried by " + armName(other);
+          return both + armName(a) + " body " + inQuotes(arm_bodies[a][b].name) + " hits object " +
+                 inQuotes(c.name) + " carried by " + armName(other);
     }
     if (st[0].carried >= 0 && st[1].carried >= 0 &&
         hit(carried[st[0].carried], carried[st[1].carried]))
@@ -474,8 +472,8 @@ class Replayer {
       for (const ArmAction& act : actions_[a]) {
         const double object_radius =
             detail::boundingRadius(scene_.objects[static_cast<std::size_t>(act.object)].shape);
-        const std::vector<double> lever = detail::leverBounds(
-            arm, act.tcp_T_object.translation().norm() + object_radius);
+        const std::vector<double> lever =
+            detail::leverBounds(arm, act.tcp_T_object.translation().norm() + object_radius);
         const ReplayTrajectory& tr = *act.traj;
         for (double e : {act.grasp_t, act.close_t}) times.push_back(e);
         for (const auto& e : {act.release_t, act.open_t})

@@ -278,12 +278,10 @@ TEST_P(DualUr5Planners, QueryAllEqualsSequentialQueries) {
 TEST_P(DualUr5Planners, QueryAllReportsTheFirstErrorInQueryOrder) {
   const scene::Scene scene = ringWithGap();
   const ObjectId bad = static_cast<ObjectId>(scene.objects.size()) + 3;
-  const std::vector<MotionQuery> queries = {{0, 4, ActionKind::Remove, {}},
-                                            {1, 4, ActionKind::Remove, {}},
-                                            {0, 1, ActionKind::Remove, {}},
-                                            {1, bad, ActionKind::Remove, {}},
-                                            {0, bad + 1, ActionKind::Remove, {}},
-                                            {1, 1, ActionKind::Remove, {}}};
+  const std::vector<MotionQuery> queries = {
+      {0, 4, ActionKind::Remove, {}},       {1, 4, ActionKind::Remove, {}},
+      {0, 1, ActionKind::Remove, {}},       {1, bad, ActionKind::Remove, {}},
+      {0, bad + 1, ActionKind::Remove, {}}, {1, 1, ActionKind::Remove, {}}};
   const auto firstError = [&](bool batched) {
     collision::CollisionWorld world(dualUr5(), scene);
     PlannerSettings settings = settingsFor(GetParam());

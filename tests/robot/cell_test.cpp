@@ -30,7 +30,8 @@ TEST(Cell, Structure) {
     EXPECT_EQ(arm.dof(), 6);
     EXPECT_EQ(arm.jointNames()[0], arm.name + "_shoulder_pan_joint");
     EXPECT_EQ(arm.jointNames()[5], arm.name + "_wrist_3_joint");
-    EXPECT_EQ(arm.bodies.size(), 20u);  // base, 6 link capsules, palm, 3 fingers x 2, open and closed
+    EXPECT_EQ(arm.bodies.size(),
+              20u);  // base, 6 link capsules, palm, 3 fingers x 2, open and closed
     EXPECT_NEAR(arm.joints[2].limits.upper, M_PI, 1e-12);
     EXPECT_NEAR(arm.joints[0].limits.lower, -2 * M_PI, 1e-12);
     EXPECT_DOUBLE_EQ(arm.joints[0].limits.max_velocity, 3.15);

@@ -265,8 +265,9 @@ TEST(Validator, FingerThroughItsOwnObjectBeforeTheGrasp) {
   };
   const ValidationResult r = replay(validPlan());
   ASSERT_FALSE(r.valid);
-  EXPECT_NE(r.first_violation.find("step 1: R1 body 'R1_finger/0' hits object 'T' before grasping it"),
-            std::string::npos)
+  EXPECT_NE(
+      r.first_violation.find("step 1: R1 body 'R1_finger/0' hits object 'T' before grasping it"),
+      std::string::npos)
       << r.first_violation;
   ASSERT_TRUE(r.violation_t);
   EXPECT_LT(*r.violation_t, 2.0);
@@ -351,9 +352,8 @@ TEST(Validator, SelfPairsFollowTheLinkTree) {
   robot.arms[0].self_pairs.clear();  // the validator derives its own
   json plan = validPlan();
   // R1 folds its forearm back over the upper arm: the hand reaches the upper arm.
-  plan["steps"][0]["R1"]["trajectory"] =
-      concat(linear("R1", 0, 3, {M_PI / 2, 0}, {M_PI / 2, 3.0}), linear("R1", 3, 6, {M_PI / 2, 3.0},
-                                                                          {0, 0}));
+  plan["steps"][0]["R1"]["trajectory"] = concat(linear("R1", 0, 3, {M_PI / 2, 0}, {M_PI / 2, 3.0}),
+                                                linear("R1", 3, 6, {M_PI / 2, 3.0}, {0, 0}));
   plan["steps"][0]["R1"]["grasp_t"] = 6.0;
   const auto replay = [&]() {
     return validatePlan(robot, toyScene(), parsePlanJson(plan.dump(), "plan.json"));

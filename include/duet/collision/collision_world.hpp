@@ -100,10 +100,11 @@ class CollisionWorld {
   CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b, double resolution,
                           const Attachment* attached = nullptr, bool stop_on_fixed = true);
 
-  /// checkMotion for what carrying `attached` adds: only the carried object's collisions
-  /// (table, cell, fixed and removable objects, the parked arm, the arm's own links). With the
-  /// answer of checkMotion for the same motion and resolution without it, the union is
-  /// checkMotion's answer with it, at about half the cost.
+  /// checkMotion for what carrying `attached` adds: the carried object's collisions (table,
+  /// cell, fixed and removable objects, the parked arm, the arm's own links) and those of the
+  /// closed hand's bodies (HandPreshape::Closed). With the answer of checkMotion for the same
+  /// motion and resolution without it (the open hand's), the union holds checkMotion's answer
+  /// with it (and what the open-only bodies hit), at about half the cost.
   CheckResult checkCarriedMotion(ArmId arm, const JointVector& a, const JointVector& b,
                                  double resolution, const Attachment& attached,
                                  bool stop_on_fixed = true);

@@ -60,9 +60,9 @@ std::vector<Pose> graspFrames(const scene::Object& object, const GraspSettings& 
 /// Every reachable grasp of `object` by `arm` (all IK branches), in a deterministic order
 /// (grasp index, then IK order). Each joint of the grasp configuration takes, of its 2 pi
 /// equivalents inside the limits, the value nearest the arm's home. A candidate's grasp
-/// configuration has no fixed collision and the open hand there misses the object, its pregrasp (backed off by
-/// pregrasp_distance along TCP -x) and lift (the lift height up in the world, carrying the
-/// object; with lift height 0 the lift configuration is the grasp configuration)
+/// configuration has no fixed collision and the open hand there misses the object, its pregrasp
+/// (backed off by pregrasp_distance along TCP -x) and lift (the lift height up in the world,
+/// carrying the object; with lift height 0 the lift configuration is the grasp configuration)
 /// configurations are on the same IK branch, and the straight joint motions pregrasp->grasp (the
 /// open hand missing the object) and grasp->lift (closed, lifting it) follow the Cartesian
 /// lines and have no fixed collision. Removable objects hit are
