@@ -475,9 +475,15 @@ class Replayer {
         const std::vector<double> lever =
             detail::leverBounds(arm, act.tcp_T_object.translation().norm() + object_radius);
         const ReplayTrajectory& tr = *act.traj;
-        for (double e : {act.grasp_t, act.close_t}) times.push_back(e);
+        // Each event (the hand closing, grasping, releasing, opening) is sampled just before
+        // it too: a sample stands for the instants around it, and the state changes there.
+        const auto event = [&](double e) {
+          times.push_back(e);
+          times.push_back(std::max(0.0, e - 1e-9));
+        };
+        for (double e : {act.grasp_t, act.close_t}) event(e);
         for (const auto& e : {act.release_t, act.open_t})
-          if (e) times.push_back(*e);
+          if (e) event(*e);
         for (std::size_t k = 0; k < tr.t.size(); ++k) {
           times.push_back(tr.t[k]);
           if (k + 1 == tr.t.size()) break;
