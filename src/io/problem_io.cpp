@@ -181,27 +181,50 @@ class ProblemParser {
     // Objects: the keys of paths.
     const Value& paths = required("paths", "a map object -> {robot: blocking set}");
     const auto objects = entries(paths, {}, "a map object -> {robot: blocking set}");
+    std::set<std::string> keys;
     for (const auto& [n, v] : objects) {
       if (n.empty())
         fail(v.line, paths.path.empty() ? "paths" : paths.path, "an object name", "''");
-      p.objects.push_back(n);
+      keys.insert(n);
     }
+    // Objects named in a blocking set without an entry of their own: unreachable by every
+    // robot (the paper's Fig. 1 lists only the nodes it explores).
+    std::set<std::string> implicit;
+    for (const auto& [n, v] : objects) {
+      if (!v.node.IsMap()) continue;
+      for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+        if (!it->second.IsSequence()) continue;
+        for (const YAML::Node& item : it->second)
+          if (item.IsScalar() && !item.Scalar().empty() && !keys.count(item.Scalar()))
+            implicit.insert(item.Scalar());
+      }
+    }
+    p.objects.assign(keys.begin(), keys.end());
+    p.objects.insert(p.objects.end(), implicit.begin(), implicit.end());
     std::sort(p.objects.begin(), p.objects.end(), naturalLess);
     DUET_THROW_UNLESS(p.objects.size() <= kMaxObjects,
                       source_ + ":" + std::to_string(paths.line) +
                           ": key 'paths': expected at most " + std::to_string(kMaxObjects) +
                           " objects, got " + std::to_string(p.objects.size()));
     std::map<std::string, ObjectId> ids;
-    for (std::size_t i = 0; i < p.objects.size(); ++i)
+    for (std::size_t i = 0; i < p.objects.size(); ++i) {
       ids.emplace(p.objects[i], static_cast<ObjectId>(i));
+      if (implicit.count(p.objects[i])) p.implicit.push_back(static_cast<ObjectId>(i));
+    }
     std::string object_list;
-    for (std::size_t i = 0; i < p.objects.size() && i < 12; ++i)
-      object_list.append(i ? ", " : "").append(p.objects[i]);
-    if (p.objects.size() > 12) object_list.append(", ...");
-    auto objectId = [&](const Value& v, const std::string& role) {
+    int listed = 0;
+    for (const std::string& n : p.objects) {
+      if (!keys.count(n)) continue;
+      if (++listed > 12) {
+        object_list.append(", ...");
+        break;
+      }
+      object_list.append(listed > 1 ? ", " : "").append(n);
+    }
+    auto objectId = [&](const Value& v, const std::string& role, bool in_blocking_set) {
       const std::string n = name(v, role);
       auto it = ids.find(n);
-      if (it == ids.end())
+      if (it == ids.end() || (!in_blocking_set && !keys.count(n)))
         fail(v.line, v.path, role + " listed in paths (" + object_list + ")",
              "unknown object " + quoted(n));
       return it->second;
@@ -220,7 +243,7 @@ class ProblemParser {
         if (set.node.IsNull()) continue;
         ObjectSet blocking;
         for (const Value& item : items(set, "a blocking set: a list of objects, or null")) {
-          const ObjectId b = objectId(item, "an object");
+          const ObjectId b = objectId(item, "an object", true);
           if (b == id) fail(item, "objects other than " + quoted(n) + " itself");
           if (blocking.test(b)) fail(item, "each object once in a blocking set");
           blocking.set(b);
@@ -232,7 +255,7 @@ class ProblemParser {
     const Value& targets = required("targets", "a list of target objects");
     ObjectSet target_set;
     for (const Value& item : items(targets, "a list of target objects")) {
-      const ObjectId t = objectId(item, "a target object");
+      const ObjectId t = objectId(item, "a target object", false);
       if (target_set.test(t)) fail(item, "each target once");
       target_set.set(t);
       p.targets.push_back(t);

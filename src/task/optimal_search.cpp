@@ -35,6 +35,7 @@ using Answers = std::map<ObjectId, std::array<ArcAnswer, kNumArms>>;
 
 struct SearchResult {
   bool found = false;
+  bool cut = false;  ///< stopped at max_states
   std::vector<std::array<ObjectId, kNumArms>> steps;
   std::size_t states = 0;
 };
@@ -86,10 +87,11 @@ SearchResult search(const Answers& answers, const std::vector<ObjectId>& objects
         const int a = actions + n_actions, s = steps + 1;
         auto [it, inserted] = index.try_emplace(next, static_cast<int>(nodes.size()));
         if (inserted) {
-          DUET_THROW_UNLESS(nodes.size() < max_states,
-                            "optimal task search: more than " + std::to_string(max_states) +
-                                " states (" + std::to_string(objects.size()) +
-                                " objects in the targets' closure); plan without --optimal");
+          if (nodes.size() >= max_states) {
+            result.cut = true;
+            result.states = nodes.size();
+            return result;
+          }
           nodes.push_back(SearchNode{next, a, s, id, pair});
         } else {
           SearchNode& n = nodes[it->second];
@@ -107,11 +109,31 @@ SearchResult search(const Answers& answers, const std::vector<ObjectId>& objects
   return result;
 }
 
+std::string noSolutionReason(const planning::MotionPlanner& planner,
+                             const ManipulationTaskGraph& graph, const Answers& answers,
+                             const std::vector<ObjectId>& order, const TaskProblem& problem,
+                             std::size_t states, std::size_t max_states) {
+  for (ObjectId t : problem.targets)
+    if (graph.dead(t) && unreachableByEveryArm(graph.node(t)))
+      return planner.objectName(t) + ": " + describeNullArcs(graph.node(t));
+  for (ObjectId t : problem.targets) {
+    ObjectSet single;
+    single.set(t);
+    if (!search(answers, order, single, max_states).found)
+      return planner.objectName(t) + ": no sequence of removals clears it (exact search over " +
+             std::to_string(states) + " states)";
+  }
+  return "no plan grasps every target: each alone has one, but not together (exact search "
+         "over " +
+         std::to_string(states) + " states)";
+}
+
 }  // namespace
 
 Plan planOptimal(planning::MotionPlanner& planner, const TaskProblem& problem,
-                 const TaskSettings& settings) {
+                 const TaskSettings& settings, const ManipulationTaskGraph* known) {
   Plan plan;
+  plan.search = "exact";
   // Query every (object, arm) in the closure of the targets' blocking sets.
   Answers answers;
   std::vector<ObjectId> order;
@@ -122,7 +144,11 @@ Plan planOptimal(planning::MotionPlanner& planner, const TaskProblem& problem,
     const ObjectId x = queue.front();
     queue.pop_front();
     order.push_back(x);
-    answers[x] = queryObject(planner, problem, x, plan.stats);
+    if (known && known->contains(x) && known->explored(x)) {
+      for (ArmId r = 0; r < kNumArms; ++r) answers[x][r] = known->answer(x, r);
+    } else {
+      answers[x] = queryObject(planner, problem, x, plan.stats);
+    }
     for (const ArcAnswer& a : answers[x]) {
       if (!a.reachable) continue;
       for (ObjectId c : members(a.blocking_set)) {
@@ -134,8 +160,7 @@ Plan planOptimal(planning::MotionPlanner& planner, const TaskProblem& problem,
       }
     }
   }
-  ManipulationTaskGraph graph(problem.targets,
-                              [&planner](ObjectId o) { return planner.objectName(o); });
+  ManipulationTaskGraph graph = makeGraph(planner, problem);
   for (ObjectId x : order) {
     graph.addNode(x);
     graph.expand(x, answers.at(x));
@@ -147,26 +172,20 @@ Plan planOptimal(planning::MotionPlanner& planner, const TaskProblem& problem,
   const SearchResult found = search(answers, order, targets, settings.max_optimal_states);
   if (!found.found) {
     plan.status = PlanStatus::NoSolution;
-    for (ObjectId t : problem.targets) {
-      if (graph.dead(t) && describeNullArcs(graph.node(t)).rfind("unreachable", 0) == 0) {
-        plan.reason = planner.objectName(t) + ": " + describeNullArcs(graph.node(t));
-        return plan;
-      }
+    if (found.cut) {
+      plan.proven = false;
+      plan.reason = "no plan found within the exact search's budget (not proven: it stopped at " +
+                    std::to_string(settings.max_optimal_states) + " states, " +
+                    std::to_string(order.size()) + " objects in the targets' closure)";
+      return plan;
     }
-    for (ObjectId t : problem.targets) {
-      ObjectSet single;
-      single.set(t);
-      if (!search(answers, order, single, settings.max_optimal_states).found) {
-        plan.reason = planner.objectName(t) +
-                      ": no sequence of removals clears it (exact search over " +
-                      std::to_string(found.states) + " states)";
-        return plan;
-      }
+    plan.reason = noSolutionReason(planner, graph, answers, order, problem, found.states,
+                                   settings.max_optimal_states);
+    const std::string note = unprovenAnswer(graph, planner);
+    if (!note.empty()) {
+      plan.proven = false;
+      plan.reason += " (not proven: " + note + ")";
     }
-    plan.reason =
-        "no plan grasps every target: each alone has one, but not together (exact "
-        "search over " +
-        std::to_string(found.states) + " states)";
     return plan;
   }
   for (const auto& pair : found.steps) {

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "duet/planning/motion_planner.hpp"
 #include "duet/task/task_graph.hpp"
@@ -20,11 +22,49 @@ std::array<ArcAnswer, kNumArms> queryObject(planning::MotionPlanner& planner,
                                             const TaskProblem& problem, ObjectId object,
                                             std::array<ArmStats, kNumArms>& stats);
 
+/// Every arm of `node` is Null as unreachable or not the assigned arm (not by loops or dead
+/// children).
+bool unreachableByEveryArm(const GraphNode& node);
+
 /// "unreachable by R1 and R2", or the arms' reasons joined ("R1: unreachable; R2: ...").
 std::string describeNullArcs(const GraphNode& node);
 
-/// The exact search behind TaskSettings::optimal.
+/// "R1 on O3 is unreachable only within the motion planner's budget (...)" for the first
+/// Unreachable answer in G that is not proven, or "".
+std::string unprovenAnswer(const ManipulationTaskGraph& graph,
+                           const planning::MotionPlanner& planner);
+
+/// G with the problem's targets as roots, naming objects as the planner does.
+ManipulationTaskGraph makeGraph(const planning::MotionPlanner& planner, const TaskProblem& problem);
+
+/// Algorithm 1 on `graph` (fresh from makeGraph), which it grows; Plan::search "algorithm1".
+Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem,
+                    ManipulationTaskGraph& graph);
+
+/// What the complete backtracking found: grasp arms and removals with their arms.
+struct CompleteSearchResult {
+  enum class Status { Found, NoPlan, Budget } status = Status::NoPlan;
+  std::vector<SequenceAction> sa;  ///< when Found: one arm per action, taskDistribution orders it
+  std::size_t nodes = 0;           ///< search nodes visited
+};
+
+/// The complete backtracking of TaskSettings::complete over `graph`, which it grows by querying
+/// the objects it needs; adds those queries to `stats`.
+CompleteSearchResult completeBacktracking(planning::MotionPlanner& planner,
+                                          const TaskProblem& problem, ManipulationTaskGraph& graph,
+                                          std::array<ArmStats, kNumArms>& stats,
+                                          std::size_t max_nodes);
+
+/// The removal closure: decides in polynomial time whether a plan exists, over every object in
+/// the closure of the targets' blocking sets (queried if G has not explored them); the plan it
+/// finds (one arm per action) is correct but not short.
+CompleteSearchResult removalClosure(planning::MotionPlanner& planner, const TaskProblem& problem,
+                                    ManipulationTaskGraph& graph,
+                                    std::array<ArmStats, kNumArms>& stats);
+
+/// The exact search behind TaskSettings::optimal; the answers of objects explored in `known`
+/// are taken from it rather than asked again. Plan::search "exact".
 Plan planOptimal(planning::MotionPlanner& planner, const TaskProblem& problem,
-                 const TaskSettings& settings);
+                 const TaskSettings& settings, const ManipulationTaskGraph* known = nullptr);
 
 }  // namespace duet::task::detail

@@ -101,9 +101,11 @@ TEST(ProblemIo, MalformedInputNamesFileLineAndKey) {
       {"targets: [O1]\npaths:\n  O1: {R1: O2}\n  O2: {}\n",
        "p.yaml:3: key 'paths.O1.R1': expected a blocking set: a list of objects, or null, got "
        "'O2'"},
-      {"targets: [O1]\npaths:\n  O1: {R1: [O5]}\n",
-       "p.yaml:3: key 'paths.O1.R1[0]': expected an object listed in paths (O1), got unknown "
+      {"targets: [O5]\npaths:\n  O1: {R1: [O5]}\n",
+       "p.yaml:1: key 'targets[0]': expected a target object listed in paths (O1), got unknown "
        "object 'O5'"},
+      {"targets: [O1]\nassign: {O5: R1}\npaths:\n  O1: {R1: [O5]}\n",
+       "p.yaml:2: key 'assign.O5': expected a target as key"},
       {"targets: [O1]\npaths:\n  O1: {R1: [O1]}\n",
        "p.yaml:3: key 'paths.O1.R1[0]': expected objects other than 'O1' itself"},
       {"targets: [O1]\npaths:\n  O1: {R1: [[O1]]}\n",
@@ -129,6 +131,26 @@ TEST(ProblemIo, MalformedInputNamesFileLineAndKey) {
     EXPECT_EQ(message.rfind(c.expected, 0), 0u) << "input:\n" << c.text << "\nmessage: " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
+}
+
+TEST(ProblemIo, ObjectsOnlyInBlockingSetsAreUnreachableByEveryRobot) {
+  // design.md's example as the paper's Fig. 1 writes it: O5, O6, O7 have no entry.
+  const AbstractProblem p = parseProblem(R"(targets: [O1, O2]
+paths:
+  O1: {R1: [O4], R2: [O5, O7]}
+  O4: {R1: [], R2: []}
+  O2: {R1: [O6], R2: [O4]}
+)",
+                                         "design.yaml");
+  EXPECT_EQ(p.objects, (std::vector<std::string>{"O1", "O2", "O4", "O5", "O6", "O7"}));
+  EXPECT_EQ(p.implicit, (std::vector<ObjectId>{3, 4, 5}));
+  for (ObjectId o : p.implicit) {
+    EXPECT_FALSE(p.paths[o][0]);
+    EXPECT_FALSE(p.paths[o][1]);
+  }
+  ASSERT_TRUE(p.paths[0][1]);
+  EXPECT_EQ(members(*p.paths[0][1]), (std::vector<ObjectId>{3, 5}));
+  EXPECT_TRUE(parseProblem("targets: [O1]\npaths:\n  O1: {R1: []}\n", "x").implicit.empty());
 }
 
 TEST(ProblemIo, MissingFileIsAnError) {

@@ -184,7 +184,7 @@ TEST(OptimalSearch, AgreesWithBruteForceOnRandomProblems) {
             << ", greedy worse than optimal " << greedy_worse << "\n";
 }
 
-TEST(OptimalSearch, StateLimitIsAnError) {
+TEST(OptimalSearch, StateLimitIsNoSolutionNotProven) {
   AbstractProblem p;
   p.robots = {"R1", "R2"};
   const int n = 14;
@@ -199,7 +199,12 @@ TEST(OptimalSearch, StateLimitIsAnError) {
   TaskSettings settings;
   settings.optimal = true;
   settings.max_optimal_states = 1000;
-  EXPECT_THROW(planTasks(oracle, p.taskProblem(), settings), Error);
+  const Plan cut = planTasks(oracle, p.taskProblem(), settings);
+  EXPECT_EQ(cut.status, PlanStatus::NoSolution);
+  EXPECT_FALSE(cut.proven);
+  EXPECT_EQ(cut.reason,
+            "no plan found within the exact search's budget (not proven: it stopped at 1000 "
+            "states, 14 objects in the targets' closure)");
   settings.max_optimal_states = 4'000'000;
   const Plan plan = planTasks(oracle, p.taskProblem(), settings);
   ASSERT_EQ(plan.status, PlanStatus::Solved);

@@ -149,7 +149,8 @@ TEST(OwnCases, UnreachableTarget) {
     const Outcome r = plan("unreachable_target", optimal);
     EXPECT_EQ(r.plan.status, PlanStatus::NoSolution);
     EXPECT_TRUE(r.plan.steps.empty());
-    EXPECT_EQ(r.plan.reason, "O2: unreachable by R1 and R2");
+    EXPECT_EQ(r.plan.reason, "O2: unreachable by R1 and R2 (proven)");
+    EXPECT_TRUE(r.plan.proven);
   }
 }
 
@@ -237,7 +238,71 @@ TEST(OwnCases, ArmConflictIsExplained) {
   const Plan plan = planTasks(oracle, p.taskProblem());
   EXPECT_EQ(plan.status, PlanStatus::NoSolution);
   EXPECT_EQ(plan.reason,
-            "O2: no grasp arm is left for it once O1 is planned (only R1 can grasp it)");
+            "O2: no grasp arm is left for it once O1 is planned (only R1 can grasp it) (proven)");
+  EXPECT_EQ(plan.search, "backtracking");
+}
+
+TEST(PaperExamples, AnswersComeFromAlgorithm1) {
+  for (const char* name : {"fig1", "experiment1", "experiment2"}) {
+    EXPECT_EQ(plan(name).plan.search, "algorithm1") << name;
+    EXPECT_EQ(plan(name, true).plan.search, "exact") << name;
+  }
+}
+
+TEST(DesignExample, PlansAsThePapersFig1WithoutTheUnexploredNodes) {
+  const Outcome r = plan("design_example");
+  EXPECT_EQ(r.problem.implicit.size(), 3u);  // O5, O6, O7
+  ASSERT_EQ(r.plan.status, PlanStatus::Solved) << r.plan.reason;
+  EXPECT_EQ(describe(r.plan, r.problem), "<remove O4, -> <grasp O1, grasp O2>");
+  EXPECT_EQ(r.plan.search, "algorithm1");
+  EXPECT_EQ(states(r.plan, r.problem, "O4"), "<F, F>");
+  EXPECT_EQ(states(r.plan, r.problem, "O5"), "<E, E>");
+  // With design.md's optional `assign: {O2: R1}`: R1 needs O6, which no robot reaches.
+  const Outcome assigned = plan("design_example_assigned");
+  EXPECT_EQ(assigned.plan.status, PlanStatus::NoSolution);
+  EXPECT_TRUE(assigned.plan.proven);
+  EXPECT_EQ(assigned.plan.reason.rfind("O2: ", 0), 0u) << assigned.plan.reason;
+  EXPECT_NE(assigned.plan.reason.find("O6"), std::string::npos) << assigned.plan.reason;
+}
+
+TEST(CompleteBacktracking, ReconsidersTheArmOfAnEarlierTarget) {
+  AbstractProblem p = load("arm_choice");
+  AbstractOracle oracle(p);
+  TaskSettings paper;
+  paper.complete = false;
+  const Plan alone = planTasks(oracle, p.taskProblem(), paper);
+  EXPECT_EQ(alone.status, PlanStatus::NoSolution);
+  EXPECT_FALSE(alone.proven);
+  EXPECT_EQ(alone.reason.rfind("O2: no grasp arm is left for it once O1 is planned", 0), 0u)
+      << alone.reason;
+  const Outcome r = plan("arm_choice");
+  ASSERT_EQ(r.plan.status, PlanStatus::Solved) << r.plan.reason;
+  EXPECT_EQ(r.plan.search, "backtracking");
+  EXPECT_EQ(describe(r.plan, r.problem), "<remove O3, -> <grasp O1, grasp O2>");
+}
+
+TEST(CompleteBacktracking, AHeldTargetBreaksALoop) {
+  AbstractProblem p = load("held_target_breaks_loop");
+  AbstractOracle oracle(p);
+  TaskSettings paper;
+  paper.complete = false;
+  const Plan alone = planTasks(oracle, p.taskProblem(), paper);
+  EXPECT_EQ(alone.status, PlanStatus::NoSolution);
+  EXPECT_NE(alone.reason.find("O2/R2 loop via O1"), std::string::npos) << alone.reason;
+  const Outcome r = plan("held_target_breaks_loop");
+  ASSERT_EQ(r.plan.status, PlanStatus::Solved) << r.plan.reason;
+  EXPECT_EQ(r.plan.search, "backtracking");
+  EXPECT_EQ(describe(r.plan, r.problem), "<grasp O1, -> <-, grasp O2>");
+}
+
+TEST(CompleteBacktracking, AnAssignedArmThatCannotReachItsTargetIsProven) {
+  for (bool optimal : {false, true}) {
+    const Outcome r = plan("assigned_unreachable", optimal);
+    EXPECT_EQ(r.plan.status, PlanStatus::NoSolution);
+    EXPECT_TRUE(r.plan.proven);
+    EXPECT_EQ(r.plan.reason,
+              "O1: R1: assigned to R2; R2: unreachable: no path for R2 in the problem (proven)");
+  }
 }
 
 TEST(PlanTasks, RejectsMalformedProblems) {

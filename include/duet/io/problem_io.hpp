@@ -20,9 +20,10 @@
 ///   O4: {R1: [], R2: []}
 ///   O2: {R1: [O6], R2: null}     # null or left out: that robot cannot reach the object
 /// ```
-/// Every object named anywhere must have its own entry in `paths` (`O9: {}` if no robot
-/// reaches it). ObjectIds follow the natural order of the names ("O2" before "O10"), whatever
-/// the order in the file. Errors are one line: `<file>:<line>: <key path>: expected ..., got ...`.
+/// An object named in a blocking set but without an entry of its own in `paths` is unreachable
+/// by every robot (AbstractProblem::implicit lists them; `O9: {}` says the same explicitly).
+/// Targets and assignments must name objects of `paths`. ObjectIds follow the natural order of
+/// the names ("O2" before "O10"), whatever the order in the file. Errors are one line: `<file>:<line>: <key path>: expected ..., got ...`.
 namespace duet::io {
 
 using AbstractProblem = task::AbstractProblem;
@@ -37,7 +38,8 @@ AbstractProblem loadProblem(const std::string& path);
 /// Parses an abstract problem from YAML `text`; `source` names it in messages.
 /// @throws duet::Error on non-YAML text, a non-map document, unknown or duplicate keys,
 ///         missing targets or paths, wrong types (a blocking set that is not a list or null, a
-///         name that is not a string), unknown robot or object names, an object blocking
+///         name that is not a string), unknown robot names, targets or assignments naming
+///         objects without a `paths` entry, an object blocking
 ///         itself or listed twice in one set, targets not in paths / repeated / more than the
 ///         robots, bad assignments.
 AbstractProblem parseProblem(const std::string& text, const std::string& source);

@@ -44,6 +44,10 @@ struct MotionResult {
   std::shared_ptr<const ActionPath> path;  ///< null for the abstract oracle
   MotionStats stats;
   std::string reason;                 ///< why Unreachable (e.g. "no reachable grasp")
+  /// For Unreachable: true when no path exists (e.g. no reachable grasp), false when none was
+  /// found within the planner's budget. The task planner's "no solution" is proven only when
+  /// every Unreachable answer it relied on is.
+  bool proven = true;
 };
 
 /// The narrow interface between the task graph and motion planning (design.md). Geometric

@@ -18,6 +18,8 @@ struct AbstractProblem {
   std::string source;                ///< file the problem came from (for messages)
   std::vector<std::string> robots;   ///< robot names as listed (each "R1" or "R2")
   std::vector<std::string> objects;  ///< ObjectId -> name
+  /// Objects named in a blocking set with no `paths` entry of their own: no robot reaches them.
+  std::vector<ObjectId> implicit;
   std::vector<ObjectId> targets;     ///< in the file's order
   std::map<ObjectId, ArmId> assign;  ///< target -> arm
   /// paths[object][arm]: the blocking set, or nullopt when the arm cannot reach the object.

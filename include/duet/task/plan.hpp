@@ -64,11 +64,19 @@ enum class PlanStatus { Solved, NoSolution };
 /// The result of the task-level planner (Algorithm 1 + taskDistribution).
 struct Plan {
   PlanStatus status = PlanStatus::NoSolution;
-  std::string reason;            ///< why there is no solution
+  std::string reason;            ///< why not solved; ends "(proven)" or "(not proven: ...)"
   std::vector<Step> steps;       ///< TS; empty when NoSolution
   std::vector<GraphNode> graph;  ///< the final manipulation task graph
   std::array<ArmStats, kNumArms> stats{};
   double planning_time_s = 0.0;
+  /// NoSolution only: true when no plan exists (the search was complete and every Unreachable
+  /// answer it used is proven), false when none was found within a budget.
+  bool proven = true;
+  /// The search that produced the answer: "algorithm1" (the paper's, alone), "backtracking"
+  /// (the complete backtracking after Algorithm 1 found nothing), "exact" (--optimal's search,
+  /// asked for or after the backtracking's budget ran out), "closure" (the removal closure,
+  /// when the exact search's budget ran out too). See planTasks.
+  std::string search{};
 
   int removals() const;
 };

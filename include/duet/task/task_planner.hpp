@@ -24,7 +24,15 @@ struct TaskSettings {
   /// false: the paper's Algorithm 1 (greedy by root cost, backtracking, taskDistribution).
   /// true: exact search for a plan with the fewest actions, then the fewest steps.
   bool optimal = false;
-  /// The exact search stops with duet::Error beyond this many search states.
+  /// With optimal false: when Algorithm 1 finds no plan, the complete searches decide (see
+  /// planTasks). false: Algorithm 1 alone, as in the paper, which may answer "no solution"
+  /// where a plan exists.
+  bool complete = true;
+  /// The complete backtracking gives up past this many search nodes (the removal closure then
+  /// decides).
+  std::size_t max_backtracking_nodes = 200'000;
+  /// The exact search gives up past this many search states: with optimal, "no solution (not
+  /// proven: ...)"; in the default mode the removal closure's plan is kept.
   std::size_t max_optimal_states = 4'000'000;
 };
 
@@ -78,19 +86,32 @@ std::optional<std::string> checkPlanSemantics(const Plan& plan, const TaskProble
 ///   others (it may wait on a later target). Loops (an object that must go before one of its
 ///   own predecessors, e.g. Experiment 1's O2 for R2 hitting O1) are Null, as in the paper.
 /// - The solution with the fewest removals over the grasp-arm assignments gives SA, then
-///   taskDistribution gives TS.
+///   taskDistribution gives TS. Plan::search "algorithm1".
+/// When Algorithm 1 finds no plan (and settings.complete), the complete backtracking search
+/// decides (Plan::search "backtracking"): it chooses an arm for every target and every object
+/// that must go (all choices, earlier targets' included), querying objects G has not explored
+/// yet, and keeps a choice only while "must happen before" stays acyclic: the blocking set of
+/// each chosen arc before its action, an arm's removals before its grasp. A grasped target is
+/// gone, so it may clear the way for removals after it. No loop pruning: a loop is a cycle of
+/// that order and is refused there. Past settings.max_backtracking_nodes the removal closure
+/// decides, in polynomial time: removals only ever help and only a grasp ends an arm, so a plan
+/// exists iff one exists that makes every removal both arms can, grasps one target, makes every
+/// removal the other arm then can and grasps the other target. If it finds one, the exact
+/// search below looks for the shortest plan (Plan::search "exact"); past its budget the
+/// closure's plan, cut down to the actions the targets need, is kept (Plan::search "closure").
 /// With settings.optimal true, every (object, arm) in the closure of the targets' blocking
 /// sets is queried and a Dijkstra search over (objects gone, arms finished) finds a plan with
 /// the fewest actions, then the fewest steps, using the planner's raw answers (no loop
 /// pruning); the blocking set of an object once others are gone is taken as its answer
 /// with gone = {} minus those objects.
 /// A target without a solution gives status NoSolution and a reason naming it
-/// ("O1: unreachable by R1 and R2", "O3: only loops remain (...)").
+/// ("O1: unreachable by R1 and R2 (proven)", "O3: only loops remain (...) (proven)"); the reason
+/// ends "(not proven: ...)" and Plan::proven is false when a search budget ran out or an
+/// Unreachable answer used is not proven (MotionResult::proven).
 /// Plan::stats counts, per arm, queries, paths computed, planning time and collision checks;
 /// each Action carries the blocking set and path of the answer it uses.
 /// @throws duet::Error when the problem is malformed (no targets, more targets than arms,
-///         duplicate or out-of-range ids, bad assignments), or when the exact search exceeds
-///         settings.max_optimal_states.
+///         duplicate or out-of-range ids, bad assignments).
 Plan planTasks(planning::MotionPlanner& planner, const TaskProblem& problem,
                const TaskSettings& settings = {});
 
