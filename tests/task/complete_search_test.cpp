@@ -14,10 +14,11 @@
 namespace duet::task {
 namespace {
 
-/// A random abstract problem: 4-12 objects O1..On, 1-2 targets among them (not always the
-/// first), per (object, robot) unreachable (null) with probability p_null, else a blocking set
-/// drawn with a per-problem density (up to 4 objects, targets included), and sometimes an
-/// assignment, also of an arm that cannot reach its target.
+/// A random abstract problem: 4-12 objects O1..On, 1 or (3 in 4) 2 targets among them (not
+/// always the first), per (object, robot) unreachable (null) with probability p_null, else a
+/// blocking set drawn with a per-problem density (up to 4 objects; targets twice as likely, as
+/// they make the loops Algorithm 1 gives up on), and sometimes an assignment, also of an arm
+/// that cannot reach its target.
 AbstractProblem generateProblem(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   auto uniform = [&rng](int lo, int hi) {  // own mapping: the same on every platform
@@ -29,7 +30,7 @@ AbstractProblem generateProblem(std::uint64_t seed) {
   p.robots = {"R1", "R2"};
   const int n = uniform(4, 12);
   for (int i = 0; i < n; ++i) p.objects.push_back("O" + std::to_string(i + 1));
-  const int targets = uniform(1, 2);
+  const int targets = uniform(0, 3) == 0 ? 1 : 2;
   while (static_cast<int>(p.targets.size()) < targets) {
     const ObjectId t = uniform(0, n - 1);
     if (std::find(p.targets.begin(), p.targets.end(), t) == p.targets.end()) p.targets.push_back(t);
@@ -41,8 +42,10 @@ AbstractProblem generateProblem(std::uint64_t seed) {
     for (int r = 0; r < kNumArms; ++r) {
       if (chance(p_null)) continue;
       ObjectSet s;
-      for (int j = 0; j < n; ++j)
-        if (j != i && s.count() < 4 && chance(p_block)) s.set(j);
+      for (int j = 0; j < n; ++j) {
+        const bool target = std::find(p.targets.begin(), p.targets.end(), j) != p.targets.end();
+        if (j != i && s.count() < 4 && chance(target ? 2 * p_block : p_block)) s.set(j);
+      }
       p.paths[i][r] = s;
     }
   if (chance(0.25)) p.assign[p.targets[0]] = uniform(0, 1);
