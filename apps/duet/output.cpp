@@ -122,7 +122,8 @@ int finish(const task::Plan& plan) {
 }
 
 planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
-                                            const grasp::GraspSettings& settings) {
+                                            const grasp::GraspSettings& settings,
+                                            std::map<ObjectId, std::string>* unreachable) {
   planning::KnownGrasps known{settings, {}};
   const auto& scene = world.scene();
   for (ObjectId target : scene.targets) {
@@ -148,10 +149,9 @@ planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
         why += (why.empty() ? "" : "; ") + armName(arm) + ": " + text;
       }
     }
-    const auto& object = scene.objects.at(target);
-    DUET_THROW_UNLESS(reachable, scene.source + ":" + std::to_string(object.line) +
-                                     ": targets: " + object.id +
-                                     " is unreachable: no arm has a reachable grasp (" + why + ")");
+    if (!reachable && unreachable)
+      (*unreachable)[target] = scene.objects.at(target).id +
+                               ": unreachable: no arm has a reachable grasp (" + why + ")";
   }
   return known;
 }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,10 +44,13 @@ void writeOutputs(const PlanReport& report, const robot::RobotModel* robot,
 /// Exit code for a plan; prints the reason of a failure on stderr.
 int finish(const task::Plan& plan);
 
-/// Bad input (exit 2) when no arm has a reachable grasp of some target. Returns the candidates
-/// it computed (default GraspSettings), for the planner to reuse.
+/// The targets' grasp candidates for every arm that may grasp them, for the planner to reuse. A
+/// target that no such arm has a reachable grasp of is an answer, not bad input: `unreachable`
+/// (when given) gets, per such target, "O1: unreachable: no arm has a reachable grasp (R1: ...)"
+/// with how many grasps failed for which reason.
 planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
-                                            const grasp::GraspSettings& settings = {});
+                                            const grasp::GraspSettings& settings = {},
+                                            std::map<ObjectId, std::string>* unreachable = nullptr);
 
 /// Writes `text` to `path` ("-" = stdout); duet::Error if it cannot.
 void writeText(const std::string& path, const std::string& text);

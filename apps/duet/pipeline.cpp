@@ -30,7 +30,8 @@ std::unique_ptr<GeometricRun> loadGeometric(scene::Scene scene) {
   run->robot = io::loadRobot(robotReference(run->scene));
   io::checkSceneGeometry(run->scene, run->robot);
   run->world = std::make_unique<collision::CollisionWorld>(run->robot, run->scene);
-  run->known_grasps = checkTargetsReachable(*run->world, planning::PlannerSettings{}.grasp);
+  run->known_grasps = checkTargetsReachable(*run->world, planning::PlannerSettings{}.grasp,
+                                            &run->unreachable_targets);
   return run;
 }
 
@@ -50,6 +51,15 @@ void planGeometric(GeometricRun& run, const PipelineOptions& options) {
   settings.optimal = options.optimal;
   const task::TaskProblem problem{run.scene.targets, run.scene.assign};
   run.plan = task::planTasks(*planner, problem, settings);
+  // "no reachable grasp" says more with the grasps' failures, which the check counted.
+  for (const auto& [target, why] : run.unreachable_targets) {
+    const std::string prefix = run.scene.objects.at(target).id + ": ";
+    if (run.plan.status == task::PlanStatus::NoSolution && run.plan.proven &&
+        run.plan.reason.rfind(prefix, 0) == 0) {
+      run.plan.reason = why + " (proven)";
+      break;
+    }
+  }
   run.timed.reset();
   if (run.plan.status == task::PlanStatus::Solved)
     run.timed = execution::timePlan(*run.world, run.plan, execution::ExecutionSettings{});

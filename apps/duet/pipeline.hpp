@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,8 @@ struct GeometricRun {
   robot::RobotModel robot;
   std::unique_ptr<collision::CollisionWorld> world;
   planning::KnownGrasps known_grasps;  ///< the targets' candidates, from the reachability check
+  /// Targets no arm allowed to grasp them has a reachable grasp of, with the grasps' failures.
+  std::map<ObjectId, std::string> unreachable_targets;
   task::Plan plan;
   std::optional<execution::TimedPlan> timed;
   double wall_time_s = 0.0;

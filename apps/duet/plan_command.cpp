@@ -30,6 +30,14 @@ int runPlan(const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (isAbstractProblemFile(options.file)) {
     const io::AbstractProblem problem = io::loadProblem(options.file);
+    if (!problem.implicit.empty()) {
+      std::string names;
+      for (ObjectId o : problem.implicit)
+        names += (names.empty() ? "" : ", ") + problem.objects.at(o);
+      std::cerr << "duet: " << options.file << ": " << names
+                << (problem.implicit.size() == 1 ? " has" : " have")
+                << " no paths entry: unreachable by every robot\n";
+    }
     task::AbstractOracle oracle(problem);
     task::TaskSettings settings;
     settings.optimal = options.optimal;

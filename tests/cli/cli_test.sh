@@ -40,6 +40,19 @@ expect 0 "$duet" plan --help
 # Abstract problems: the paper's results and the exit codes.
 expect 0 "$duet" plan "$src/data/problems/fig1.yaml"
 contains "$tmp/out" "remove O4"
+# design.md's example as the paper writes it: O5, O6, O7 have no paths entry (one line says so).
+expect 0 "$duet" plan "$src/data/problems/design_example.yaml" --json "$tmp/design.json"
+one_line_error
+contains "$tmp/err" "O5, O6, O7 have no paths entry: unreachable by every robot"
+python3 - "$tmp/design.json" <<'PY' || fail "design example plan"
+import json, sys
+plan = json.load(open(sys.argv[1]))
+steps = [[(a or {}).get("object") for a in (s["R1"], s["R2"])] for s in plan["steps"]]
+assert steps in ([["O4", None], ["O1", "O2"]], [[None, "O4"], ["O1", "O2"]]), steps
+PY
+# Issue 12's cases that Algorithm 1 alone answers "no": the complete backtracking solves them.
+expect 0 "$duet" plan "$src/data/problems/arm_choice.yaml"
+expect 0 "$duet" plan "$src/data/problems/held_target_breaks_loop.yaml"
 expect 1 "$duet" plan "$src/data/problems/unreachable_target.yaml"
 contains "$tmp/err" "no solution"
 one_line_error
@@ -75,11 +88,39 @@ contains "$tmp/err" "O9"
 sed 's/xyz: \[0.55, 0.10, 0.075\]/xyz: [0.55, 0.10, 0.02]/' "$src/data/scenes/test/design_example.yaml" >"$tmp/in_table.yaml"
 expect 2 "$duet" plan "$tmp/in_table.yaml"
 one_line_error
-# An unreachable target: far beyond both arms, still on the table.
+# No solution is an answer about a well-formed problem, not bad input: exit 1, one line on
+# stderr, the plan JSON written with status no_solution and a reason that says it is proven.
+# no_solution_json FILE PATTERN: the JSON's status, empty steps, reason containing PATTERN.
+no_solution_json() {
+  python3 - "$1" "$2" <<'PY' || fail "no_solution JSON of $1"
+import json, sys
+plan = json.load(open(sys.argv[1]))
+assert plan["status"] == "no_solution", plan["status"]
+assert plan["steps"] == [], plan["steps"]
+assert sys.argv[2] in plan["reason"], plan["reason"]
+assert plan["reason"].endswith("(proven)"), plan["reason"]
+PY
+}
+# A target far beyond both arms, still on the table.
 sed 's/xyz: \[0.45, -0.20, 0.075\]/xyz: [1.05, -0.75, 0.075]/' "$src/data/scenes/test/design_example.yaml" >"$tmp/unreachable.yaml"
-expect 2 "$duet" plan "$tmp/unreachable.yaml"
+expect 1 "$duet" plan "$tmp/unreachable.yaml" --json "$tmp/unreachable.json"
 one_line_error
-contains "$tmp/err" "unreachable"
+contains "$tmp/err" "O2: unreachable: no arm has a reachable grasp"
+no_solution_json "$tmp/unreachable.json" "O2: unreachable: no arm has a reachable grasp"
+# A target walled in by fixed panels.
+expect 1 "$duet" plan "$src/data/scenes/test/walled_in.yaml" --json "$tmp/walled.json"
+one_line_error
+no_solution_json "$tmp/walled.json" "O2: unreachable: no arm has a reachable grasp"
+# An assign naming an arm that cannot reach its target (only R1 reaches O3 there).
+expect 1 "$duet" plan "$src/data/scenes/test/assigned_unreachable.yaml" --json "$tmp/assigned.json"
+one_line_error
+no_solution_json "$tmp/assigned.json" "O3: unreachable: no arm has a reachable grasp (R2: "
+# The same for abstract problems, and a budget-limited answer says it is not proven.
+expect 1 "$duet" plan "$src/data/problems/assigned_unreachable.yaml" --json "$tmp/a1.json"
+one_line_error
+no_solution_json "$tmp/a1.json" "O1: R1: assigned to R2"
+expect 1 "$duet" plan "$src/data/problems/unreachable_target.yaml" --json "$tmp/a2.json"
+no_solution_json "$tmp/a2.json" "O2: unreachable by R1 and R2"
 # Deeply nested and huge input neither crash nor hang.
 python3 -c "print('objects: ' + '[' * 200000)" >"$tmp/deep.yaml"
 expect 2 "$duet" plan "$tmp/deep.yaml"

@@ -26,10 +26,10 @@ AbstractProblem generateProblem(std::uint64_t seed) {
   };
   auto chance = [&rng](double p) { return static_cast<double>(rng() >> 11) * 0x1.0p-53 < p; };
   AbstractProblem p;
-  p.name = "random-" + std::to_string(seed);
+  p.name = std::string("random-").append(std::to_string(seed));
   p.robots = {"R1", "R2"};
   const int n = uniform(4, 12);
-  for (int i = 0; i < n; ++i) p.objects.push_back("O" + std::to_string(i + 1));
+  for (int i = 0; i < n; ++i) p.objects.push_back(std::string("O").append(std::to_string(i + 1)));
   const int targets = uniform(0, 3) == 0 ? 1 : 2;
   while (static_cast<int>(p.targets.size()) < targets) {
     const ObjectId t = uniform(0, n - 1);

@@ -47,11 +47,13 @@ struct Outcome {
   Plan plan;
 };
 
-Outcome plan(const std::string& name, bool optimal = false) {
+/// `complete` false: Algorithm 1 alone.
+Outcome plan(const std::string& name, bool optimal = false, bool complete = true) {
   Outcome run{load(name), {}};
   AbstractOracle oracle(run.problem);
   TaskSettings settings;
   settings.optimal = optimal;
+  settings.complete = complete;
   run.plan = planTasks(oracle, run.problem.taskProblem(), settings);
   if (run.plan.status == PlanStatus::Solved) {
     const auto violation = checkPlanSemantics(run.plan, run.problem.taskProblem());
@@ -266,11 +268,7 @@ TEST(DesignExample, PlansAsThePapersFig1WithoutTheUnexploredNodes) {
 }
 
 TEST(CompleteBacktracking, ReconsidersTheArmOfAnEarlierTarget) {
-  AbstractProblem p = load("arm_choice");
-  AbstractOracle oracle(p);
-  TaskSettings paper;
-  paper.complete = false;
-  const Plan alone = planTasks(oracle, p.taskProblem(), paper);
+  const Plan alone = plan("arm_choice", false, false).plan;
   EXPECT_EQ(alone.status, PlanStatus::NoSolution);
   EXPECT_FALSE(alone.proven);
   EXPECT_EQ(alone.reason.rfind("O2: no grasp arm is left for it once O1 is planned", 0), 0u)
@@ -282,11 +280,7 @@ TEST(CompleteBacktracking, ReconsidersTheArmOfAnEarlierTarget) {
 }
 
 TEST(CompleteBacktracking, AHeldTargetBreaksALoop) {
-  AbstractProblem p = load("held_target_breaks_loop");
-  AbstractOracle oracle(p);
-  TaskSettings paper;
-  paper.complete = false;
-  const Plan alone = planTasks(oracle, p.taskProblem(), paper);
+  const Plan alone = plan("held_target_breaks_loop", false, false).plan;
   EXPECT_EQ(alone.status, PlanStatus::NoSolution);
   EXPECT_NE(alone.reason.find("O2/R2 loop via O1"), std::string::npos) << alone.reason;
   const Outcome r = plan("held_target_breaks_loop");
