@@ -1,6 +1,10 @@
 // The complete searches behind TaskSettings::complete: the backtracking over arm choices, and
 // the removal closure that decides in polynomial time when the backtracking's budget runs out.
 #include <algorithm>
+#include <optional>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "task_detail.hpp"
 

@@ -208,6 +208,9 @@ std::map<std::string, int> runWithBudgets(std::size_t nodes, std::size_t states)
       EXPECT_EQ(actions(plan), brute) << p.name;  // the exact search's plans are the shortest
     }
   }
+  std::cout << "budgets " << nodes << " nodes, " << states << " states: solved by";
+  for (const auto& [search, n] : searches) std::cout << " " << search << " " << n;
+  std::cout << "\n";
   return searches;
 }
 
