@@ -29,8 +29,8 @@ bool unreachableByEveryArm(const GraphNode& node);
 /// "unreachable by R1 and R2", or the arms' reasons joined ("R1: unreachable; R2: ...").
 std::string describeNullArcs(const GraphNode& node);
 
-/// "R1 on O3 is unreachable only within the motion planner's budget (...)" for the first
-/// Unreachable answer in G that is not proven, or "".
+/// Why the first answer in G that is not proven (MotionResult::proven) leaves a "no" unproven
+/// ("R1 on O3 is unreachable only within the motion planner's budget (...)"), or "".
 std::string unprovenAnswer(const ManipulationTaskGraph& graph,
                            const planning::MotionPlanner& planner);
 

@@ -124,10 +124,15 @@ std::string unprovenAnswer(const ManipulationTaskGraph& graph,
                            const planning::MotionPlanner& planner) {
   for (ObjectId x : graph.objects()) {
     if (!graph.explored(x)) continue;
-    for (ArmId r = 0; r < kNumArms; ++r)
-      if (!graph.answer(x, r).reachable && !graph.answer(x, r).proven)
-        return armName(r) + " on " + planner.objectName(x) + " is unreachable only within " +
-               "the motion planner's budget (" + graph.answer(x, r).reason + ")";
+    for (ArmId r = 0; r < kNumArms; ++r) {
+      const ArcAnswer& a = graph.answer(x, r);
+      if (a.proven) continue;
+      const std::string what = armName(r) + " on " + planner.objectName(x);
+      return a.reachable ? what + ": its blocking set is only the smallest found within the "
+                                  "motion planner's budget"
+                         : what + " is unreachable only within the motion planner's budget (" +
+                               a.reason + ")";
+    }
   }
   return "";
 }

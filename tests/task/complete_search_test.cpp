@@ -226,22 +226,26 @@ TEST(CompleteSearch, RemovalClosurePastBothBudgets) {
   EXPECT_EQ(searches.count("exact"), 0u);
 }
 
-/// The oracle's answers, with every Unreachable marked as found only within a budget.
+/// The oracle's answers, those of one status marked as found only within a budget.
 class BudgetLimitedOracle : public AbstractOracle {
  public:
-  using AbstractOracle::AbstractOracle;
+  BudgetLimitedOracle(AbstractProblem problem, planning::MotionStatus unproven)
+      : AbstractOracle(std::move(problem)), unproven_(unproven) {}
   planning::MotionResult query(const planning::MotionQuery& query) override {
     planning::MotionResult result = AbstractOracle::query(query);
-    if (result.status == planning::MotionStatus::Unreachable) result.proven = false;
+    result.proven = result.status != unproven_;
     return result;
   }
+
+ private:
+  planning::MotionStatus unproven_;
 };
 
-TEST(CompleteSearch, AnUnprovenUnreachableMakesTheAnswerUnproven) {
+TEST(CompleteSearch, AnUnprovenAnswerMakesTheNoUnproven) {
   const AbstractProblem p =
       io::loadProblem(std::string(DUET_DATA_DIR) + "/problems/unreachable_target.yaml");
   for (bool optimal : {false, true}) {
-    BudgetLimitedOracle oracle(p);
+    BudgetLimitedOracle oracle(p, planning::MotionStatus::Unreachable);
     TaskSettings settings;
     settings.optimal = optimal;
     const Plan plan = planTasks(oracle, p.taskProblem(), settings);
@@ -251,6 +255,20 @@ TEST(CompleteSearch, AnUnprovenUnreachableMakesTheAnswerUnproven) {
               "O2: unreachable by R1 and R2 (not proven: R1 on O2 is unreachable only within the "
               "motion planner's budget (unreachable: no path for R1 in the problem))");
   }
+  // Loops over blocking sets that may not be the smallest prove nothing either.
+  const AbstractProblem loops =
+      io::loadProblem(std::string(DUET_DATA_DIR) + "/problems/only_loops.yaml");
+  BudgetLimitedOracle oracle(loops, planning::MotionStatus::Found);
+  const Plan plan = planTasks(oracle, loops.taskProblem());
+  EXPECT_EQ(plan.status, PlanStatus::NoSolution);
+  EXPECT_FALSE(plan.proven);
+  EXPECT_NE(plan.reason.find("(not proven: R1 on O1: its blocking set is only the smallest found "
+                             "within the motion planner's budget)"),
+            std::string::npos)
+      << plan.reason;
+  // Proven answers prove it.
+  AbstractOracle exact(loops);
+  EXPECT_TRUE(planTasks(exact, loops.taskProblem()).proven);
 }
 
 }  // namespace

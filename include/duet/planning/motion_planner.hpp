@@ -44,9 +44,9 @@ struct MotionResult {
   std::shared_ptr<const ActionPath> path;  ///< null for the abstract oracle
   MotionStats stats;
   std::string reason;                 ///< why Unreachable (e.g. "no reachable grasp")
-  /// For Unreachable: true when no path exists (e.g. no reachable grasp), false when none was
-  /// found within the planner's budget. The task planner's "no solution" is proven only when
-  /// every Unreachable answer it relied on is.
+  /// true: the answer is exact (Unreachable: no path exists, e.g. no reachable grasp; Found: no
+  /// smaller blocking set exists). false: only the best found within the planner's budget. The
+  /// task planner's "no solution" is proven only when every answer it used is.
   bool proven = true;
 };
 

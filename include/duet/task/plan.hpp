@@ -69,8 +69,9 @@ struct Plan {
   std::vector<GraphNode> graph;  ///< the final manipulation task graph
   std::array<ArmStats, kNumArms> stats{};
   double planning_time_s = 0.0;
-  /// NoSolution only: true when no plan exists (the search was complete and every Unreachable
-  /// answer it used is proven), false when none was found within a budget.
+  /// NoSolution only: true when no plan exists over the planner's answers (the search was
+  /// complete and every answer it used is exact, MotionResult::proven), false when a budget
+  /// limited the search or an answer.
   bool proven = true;
   /// The search that produced the answer: "algorithm1" (the paper's, alone), "backtracking"
   /// (the complete backtracking after Algorithm 1 found nothing), "exact" (--optimal's search,

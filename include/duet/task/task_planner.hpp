@@ -106,8 +106,8 @@ std::optional<std::string> checkPlanSemantics(const Plan& plan, const TaskProble
 /// with gone = {} minus those objects.
 /// A target without a solution gives status NoSolution and a reason naming it
 /// ("O1: unreachable by R1 and R2 (proven)", "O3: only loops remain (...) (proven)"); the reason
-/// ends "(not proven: ...)" and Plan::proven is false when a search budget ran out or an
-/// Unreachable answer used is not proven (MotionResult::proven).
+/// ends "(not proven: ...)" and Plan::proven is false when the exact search's budget ran out
+/// (with optimal) or an answer used is not proven (MotionResult::proven).
 /// Plan::stats counts, per arm, queries, paths computed, planning time and collision checks;
 /// each Action carries the blocking set and path of the answer it uses.
 /// @throws duet::Error when the problem is malformed (no targets, more targets than arms,
