@@ -51,14 +51,13 @@ void planGeometric(GeometricRun& run, const PipelineOptions& options) {
   settings.optimal = options.optimal;
   const task::TaskProblem problem{run.scene.targets, run.scene.assign};
   run.plan = task::planTasks(*planner, problem, settings);
-  // "no reachable grasp" says more with the grasps' failures, which the check counted.
+  // A target that no allowed arm has a reachable grasp of proves "no solution" by itself,
+  // whatever else the search relied on; the reason gives the grasps' failures.
   for (const auto& [target, why] : run.unreachable_targets) {
-    const std::string prefix = run.scene.objects.at(target).id + ": ";
-    if (run.plan.status == task::PlanStatus::NoSolution && run.plan.proven &&
-        run.plan.reason.rfind(prefix, 0) == 0) {
-      run.plan.reason = why + " (proven)";
-      break;
-    }
+    if (run.plan.status != task::PlanStatus::NoSolution) break;
+    run.plan.reason = why + " (proven)";
+    run.plan.proven = true;
+    break;
   }
   run.timed.reset();
   if (run.plan.status == task::PlanStatus::Solved)

@@ -132,7 +132,10 @@ nlohmann::json planToJson(const task::Plan& plan, const execution::TimedPlan* ti
   const bool solved = plan.status == task::PlanStatus::Solved;
   json out;
   out["status"] = solved ? "solved" : "no_solution";
-  if (!solved) out["reason"] = plan.reason;
+  if (!solved) {
+    out["reason"] = plan.reason;
+    out["proven"] = plan.proven;
+  }
   if (timed && solved)
     DUET_THROW_UNLESS(timed->steps.size() == plan.steps.size(),
                       "planToJson: the timed plan has " + std::to_string(timed->steps.size()) +
@@ -183,6 +186,7 @@ nlohmann::json planToJson(const task::Plan& plan, const execution::TimedPlan* ti
   }
   stats["removals"] = removals;
   stats["steps"] = solved ? plan.steps.size() : 0;
+  stats["search"] = plan.search;
   if (options.include_wall_times) stats["planning_time_s"] = plan.planning_time_s;
   if (timed && solved) {
     stats["makespan"] = w.round(timed->makespan);

@@ -788,6 +788,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
       result.reason = cround > 0 ? "no certified path"
                                  : "no path in the roadmap for any of " +
                                        std::to_string(oc->cands.size()) + " grasps";
+      result.proven = false;  // on this roadmap, within its budget
       return finish(result);
     }
 
@@ -935,6 +936,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
     if (!redo) break;
     if (last_round) {
       result.reason = "no certified path";
+      result.proven = false;
       return finish(result);
     }
   }
@@ -952,6 +954,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
   for (const auto& l : out_labels) result.blocking_set |= l;
   result.blocking_set &= keep;
   result.status = MotionStatus::Found;
+  result.proven = false;  // the smallest set on the roadmap, not over every path
   result.path = std::move(path);
   return finish(result);
 }

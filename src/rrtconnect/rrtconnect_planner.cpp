@@ -403,6 +403,7 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
     if (q.kind == ActionKind::Remove && back_tried && !back) break;  // no way back home
     if (best && best_set.none() && settings.rrt_stop_at_free) break;
   }
+  result.proven = false;  // RRT-Connect's paths are samples: neither "none" nor "smallest" is exact
   if (!best) {
     result.reason = uncertified > 0 ? "no certified path"
                                     : "RRT-Connect found no path for any of " +
