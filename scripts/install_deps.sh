@@ -7,7 +7,10 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev graphviz
+  libjs-three chromium
 )
+# Node.js runs the player's browser tests; a machine with its own Node.js (and npm) keeps it.
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
@@ -19,4 +22,10 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+# playwright-core (pinned in package.json / package-lock.json) drives Debian's Chromium.
+root=$(cd "$(dirname "$0")/.." && pwd)
+if [[ ! -f $root/node_modules/playwright-core/package.json ]]; then
+  echo "installing: npm packages of package-lock.json"
+  (cd "$root" && npm ci --no-audit --no-fund --silent)
 fi

@@ -9,6 +9,7 @@ void addPlanCommand(CLI::App& app, int& exit_code);
 void addValidateCommand(CLI::App& app, int& exit_code);
 void addGenerateCommand(CLI::App& app, int& exit_code);
 void addBenchCommand(CLI::App& app, int& exit_code);
+void addViewCommands(CLI::App& app, int& exit_code);  ///< view and render
 
 /// Exit codes of every command (design.md).
 inline constexpr int kExitOk = 0;

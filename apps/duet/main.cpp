@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   duet::cli::addValidateCommand(app, exit_code);
   duet::cli::addGenerateCommand(app, exit_code);
   duet::cli::addBenchCommand(app, exit_code);
+  duet::cli::addViewCommands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -13,6 +13,7 @@
 #include "duet/task/task_planner.hpp"
 #include "output.hpp"
 #include "pipeline.hpp"
+#include "view_output.hpp"
 
 namespace duet::cli {
 namespace {
@@ -23,12 +24,15 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   bool optimal = false;
   OutputOptions output;
+  std::string html_out;
   bool quiet = false;
 };
 
 int runPlan(const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (isAbstractProblemFile(options.file)) {
+    DUET_THROW_UNLESS(options.html_out.empty(),
+                      options.file + ": --html: expected a geometric scene, got an abstract problem");
     const io::AbstractProblem problem = io::loadProblem(options.file);
     task::AbstractOracle oracle(problem);
     task::TaskSettings settings;
@@ -50,6 +54,7 @@ int runPlan(const PlanOptions& options) {
   std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
   if (!options.quiet) printPlan(table, report);
   writeOutputs(report, &run.robot, options.output);
+  if (!options.html_out.empty()) writePlayerHtml(run, report, options.html_out);
   return finish(run.plan);
 }
 
@@ -68,6 +73,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");
   cmd->add_option("--dot", options->output.dot_out, "write the task graph as Graphviz DOT");
   cmd->add_option("--svg", options->output.svg_out, "render the task graph as SVG");
+  cmd->add_option("--html", options->html_out, "write the plan's HTML player (see duet view)");
   cmd->add_flag("--wall-times", options->output.wall_times,
                 "put wall-clock statistics in the JSON (then it differs from run to run)");
   cmd->add_flag("-q,--quiet", options->quiet, "no table on stdout");

@@ -121,6 +121,7 @@ ActionTiming timeActionPath(const planning::ActionPath& path, const robot::ArmMo
   ActionTiming out;
   out.t.push_back(0.0);
   out.q.push_back(w[0]);
+  out.qd.push_back(JointVector::Zero(w[0].size()));
   out.waypoint_t.push_back(0.0);
   out.waypoint_sample.push_back(0);
   // Every sample lies on the uniform grid t = m * h of the action's own clock: each segment's
@@ -136,10 +137,14 @@ ActionTiming timeActionPath(const planning::ActionPath& path, const robot::ArmMo
       const SegmentProfile ps = stretchProfile(p, static_cast<double>(n) * h);
       for (std::size_t m = 1; m <= n; ++m) {
         out.t.push_back(static_cast<double>(m_total + m) * h);
-        if (m == n)
+        if (m == n) {
           out.q.push_back(w[k + 1]);
-        else
-          out.q.push_back(w[k] + ps.s(static_cast<double>(m) * h) * (w[k + 1] - w[k]));
+          out.qd.push_back(JointVector::Zero(w[k].size()));
+        } else {
+          const double t = static_cast<double>(m) * h;
+          out.q.push_back(w[k] + ps.s(t) * (w[k + 1] - w[k]));
+          out.qd.push_back(ps.rate(t) * (w[k + 1] - w[k]));
+        }
       }
       m_total += n;
     }

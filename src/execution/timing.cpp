@@ -64,7 +64,11 @@ TimedTrajectory makeTrajectory(const robot::ArmModel& arm, const planning::Actio
   TimedTrajectory out;
   for (const auto& joint : arm.joints) out.joint_names.push_back(joint.name);
   out.points.reserve(schedule.size());
-  for (const auto& [t, i] : schedule) out.points.push_back({start_t + t, action.timing.q[i]});
+  for (const auto& [t, i] : schedule) {
+    // An arm waits only at rest samples, where qd is 0, so a repeated sample keeps its qd.
+    const JointVector qd = i < action.timing.qd.size() ? action.timing.qd[i] : JointVector();
+    out.points.push_back({start_t + t, action.timing.q[i], qd});
+  }
   const auto& ws = action.timing.waypoint_sample;
   out.grasp_t = start_t + arrivalTime(schedule, ws[path.grasp_index]);
   if (path.release_index < path.waypoints.size())

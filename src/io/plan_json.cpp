@@ -4,6 +4,7 @@
 
 #include "duet/core/error.hpp"
 #include "duet/execution/timing.hpp"
+#include "duet/robot/kinematics.hpp"
 
 namespace duet::io {
 namespace {
@@ -39,6 +40,39 @@ class Writer {
     return out == 0.0 ? 0.0 : out;  // no "-0.0"
   }
 
+  json vector(const JointVector& v) const {
+    json out = json::array();
+    for (Eigen::Index k = 0; k < v.size(); ++k) out.push_back(round(v[k]));
+    return out;
+  }
+
+  /// {"xyz": [x, y, z], "rpy": [roll, pitch, yaw]}, R = Rz(yaw) Ry(pitch) Rx(roll), as in the
+  /// scene file.
+  json pose(const Pose& p) const {
+    const Eigen::Matrix3d r = p.linear();
+    const double cos_pitch = std::hypot(r(0, 0), r(1, 0));
+    const double pitch = std::atan2(-r(2, 0), cos_pitch);
+    const bool locked = cos_pitch < 1e-12;
+    const double roll = locked ? 0.0 : std::atan2(r(2, 1), r(2, 2));
+    const double yaw = locked ? std::atan2(-r(0, 1), r(1, 1)) : std::atan2(r(1, 0), r(0, 0));
+    const Eigen::Vector3d t = p.translation();
+    return {{"xyz", {round(t.x()), round(t.y()), round(t.z())}},
+            {"rpy", {round(roll), round(pitch), round(yaw)}}};
+  }
+
+  /// Where things are at the grasp and the release, from the path's own waypoints.
+  void addPoses(json& out, const task::Action& a) const {
+    if (!robot_ || !a.path || a.path->grasp_index >= a.path->waypoints.size()) return;
+    const planning::ActionPath& path = *a.path;
+    const robot::ArmModel& arm = robot_->arms[a.arm];
+    const Pose tcp_grasp = robot::tcpPose(arm, path.waypoints[path.grasp_index]);
+    out["tcp_at_grasp"] = pose(tcp_grasp);
+    out["object_pose"] = pose(tcp_grasp * path.tcp_T_object);
+    out["grasp"] = pose(path.tcp_T_object.inverse());
+    if (path.release_index < path.waypoints.size())
+      out["tcp_at_release"] = pose(robot::tcpPose(arm, path.waypoints[path.release_index]));
+  }
+
   json trajectory(const execution::TimedTrajectory& traj, ArmId arm) const {
     json names = json::array();
     if (!traj.joint_names.empty()) {
@@ -51,9 +85,9 @@ class Writer {
     for (const auto& p : traj.points) {
       const double t = round(p.t);
       if (!points.empty() && t <= last_t) continue;
-      json q = json::array();
-      for (Eigen::Index k = 0; k < p.q.size(); ++k) q.push_back(round(p.q[k]));
-      points.push_back({{"t", t}, {"q", std::move(q)}});
+      json point = {{"t", t}, {"q", vector(p.q)}};
+      if (p.qd.size() == p.q.size()) point["qd"] = vector(p.qd);
+      points.push_back(std::move(point));
       last_t = t;
     }
     return {{"joint_names", std::move(names)}, {"points", std::move(points)}};
@@ -72,6 +106,7 @@ class Writer {
       out["close_t"] = round(traj->grasp_t);
       if (traj->release_t) out["open_t"] = round(*traj->release_t);
     }
+    addPoses(out, a);
     return out;
   }
 

@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "duet/core/error.hpp"
+#include "duet/io/robot_io.hpp"
+#include "duet/robot/kinematics.hpp"
 
 namespace duet::io {
 namespace {
@@ -183,6 +185,48 @@ TEST(PlanJson, MismatchesAreErrors) {
   execution::TimedPlan tp = timedFigure1();
   tp.steps.pop_back();
   EXPECT_THROW(planToJson(plan, &tp, kNames, nullptr), Error);
+}
+
+TEST(PlanJson, PosesAtGraspAndReleaseAndJointVelocities) {
+  const robot::RobotModel robot = loadRobot("dual_ur5");
+  const robot::ArmModel& arm = robot.arms[0];
+  auto path = std::make_shared<planning::ActionPath>();
+  path->waypoints = {arm.home, arm.drop, arm.home};
+  path->grasp_index = 1;
+  path->release_index = 2;
+  path->tcp_T_object = Pose::Identity();
+  path->tcp_T_object.translation() << 0.1, 0.0, 0.0;
+  path->tcp_T_object.linear() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  task::Plan plan;
+  plan.status = task::PlanStatus::Solved;
+  task::Step step;
+  step.actions[0] = task::Action{0, 0, planning::ActionKind::Remove, {}, path};
+  plan.steps = {step};
+  execution::TimedPlan tp;
+  execution::TimedStep ts;
+  execution::TimedTrajectory traj;
+  JointVector qd = JointVector::Zero(6);
+  qd[0] = 0.5;
+  traj.points = {{0.0, arm.home, JointVector::Zero(6)}, {1.0, arm.drop, qd}};
+  traj.grasp_t = 1.0;
+  traj.release_t = 1.0;
+  ts.trajectories[0] = traj;
+  tp.steps = {ts};
+  const json j = planToJson(plan, &tp, {"O1"}, &robot);
+  const json& a = j["steps"][0]["R1"];
+  const Pose tcp = robot::tcpPose(arm, arm.drop);  // the grasp waypoint
+  const Pose object = tcp * path->tcp_T_object;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(a["tcp_at_grasp"]["xyz"][k].get<double>(), tcp.translation()[k], 1e-6);
+    EXPECT_NEAR(a["object_pose"]["xyz"][k].get<double>(), object.translation()[k], 1e-6);
+    EXPECT_NEAR(a["tcp_at_release"]["xyz"][k].get<double>(),
+                robot::tcpPose(arm, arm.home).translation()[k], 1e-6);
+  }
+  // object <- TCP is the inverse of TCP <- object: a quarter turn back about z, then -0.1 on y.
+  EXPECT_EQ(a["grasp"]["xyz"], json({0.0, 0.1, 0.0}));
+  EXPECT_EQ(a["grasp"]["rpy"], json({0.0, 0.0, -1.570796}));
+  EXPECT_EQ(a["trajectory"]["points"][1]["qd"], json({0.5, 0.0, 0.0, 0.0, 0.0, 0.0}));
 }
 
 }  // namespace

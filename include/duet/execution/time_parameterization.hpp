@@ -88,6 +88,7 @@ void effectiveLimits(const robot::ArmModel& arm, const ExecutionSettings& settin
 struct ActionTiming {
   std::vector<double> t;           ///< sample times t[i] = i * sample_period (so t.front() = 0)
   std::vector<JointVector> q;      ///< configuration at each sample
+  std::vector<JointVector> qd;     ///< joint velocities at each sample (rad/s; 0 at waypoints)
   std::vector<double> waypoint_t;  ///< time at which each waypoint is reached
   std::vector<std::size_t> waypoint_sample;  ///< sample index of each waypoint
   double grasp_t = 0.0;                      ///< time of waypoint grasp_index

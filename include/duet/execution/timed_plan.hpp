@@ -12,6 +12,7 @@ namespace duet::execution {
 struct TrajectoryPoint {
   double t = 0.0;  ///< seconds from the plan's start
   JointVector q;
+  JointVector qd{};  ///< joint velocities (rad/s); empty when unknown
 };
 
 /// A timed joint trajectory of one action, on the plan's clock.

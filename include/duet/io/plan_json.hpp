@@ -25,8 +25,11 @@ struct PlanJsonOptions {
 /// - "status": "solved" | "no_solution"; "reason" when no_solution (then "steps" is empty);
 /// - "steps": per step {"R1": action | null, "R2": action | null} where an action is
 ///   {"object", "action": "remove" | "grasp", "blocking_set": [names]} plus, when `timed` is
-///   given, "trajectory": {"joint_names", "points": [{"t", "q"}]}, "grasp_t" and "release_t"
-///   (absent for a target); beside them the step's extras "start_t", "duration",
+///   given, "trajectory": {"joint_names", "points": [{"t", "q", "qd"}]} ("qd": joint
+///   velocities, rad/s, when known), "grasp_t" and "release_t" (absent for a target), "close_t"
+///   and "open_t"; when `robot` is given and the action has a path, "object_pose" (world <-
+///   object at the grasp), "grasp" (object <- TCP), "tcp_at_grasp" and "tcp_at_release" (world
+///   <- TCP; absent for a target), each {"xyz", "rpy"} as in the scene file; beside them the step's extras "start_t", "duration",
 ///   "coordination" ("single" | "concurrent" | "delayed" | "sequential") and "note";
 /// - "graph": {"nodes": [{"id", "is_target", "roots", "root_cost" {root: n}, "local_cost"
 ///   {R1, R2}, "states" {R1, R2: "Empty" | "Null" | "Free" | "Blocked"}, "blocking_sets"
