@@ -28,8 +28,8 @@ const MOMENTS = {
   ],
   experiment2: [
     ['fig5b', 'R1 going to grasp O6, R2 grasping O4', (p) => p.steps[0].R2.grasp_t],
-    ['fig5c', 'R2 moving O1, R1 going to grasp O2', (p) => mid(p.steps[1].R2.grasp_t, end(p.steps[1].R2))],
-    ['fig5d', 'R1 moving O2, R2 in its final configuration', (p) => mid(p.steps[1].R1.grasp_t, end(p.steps[1].R1))],
+    ['fig5c', 'R2 moving O1, R1 back home holding O2', (p) => mid(p.steps[1].R2.grasp_t, end(p.steps[1].R2))],
+    ['fig5d', 'both arms in their final configuration', (p) => p.makespan],
   ],
 };
 

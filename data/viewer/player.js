@@ -272,7 +272,7 @@
     orbit.target.copy(centre);
     orbit.theta = p.theta;
     orbit.phi = p.phi;
-    orbit.radius = 1.9 * extent * p.radius;
+    orbit.radius = 1.45 * extent * p.radius;
     draw();
   }
   function placeCamera() {
