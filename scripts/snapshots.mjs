@@ -28,7 +28,7 @@ const MOMENTS = {
   ],
   experiment2: [
     ['fig5b', 'R1 going to grasp O6, R2 grasping O4', (p) => p.steps[0].R2.grasp_t],
-    ['fig5c', 'R2 moving O1, R1 back home holding O2', (p) => mid(p.steps[1].R2.grasp_t, end(p.steps[1].R2))],
+    ['fig5c', 'R2 moving O1, R1 holding O2', (p) => mid(p.steps[1].R2.grasp_t, end(p.steps[1].R2))],
     ['fig5d', 'both arms in their final configuration', (p) => p.makespan],
   ],
 };

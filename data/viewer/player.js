@@ -336,7 +336,7 @@
     if (!player.playing) return;
     if (last !== null) {
       const start = performance.now();
-      setTime(player.time + (now - last) / 1000 * player.speed);
+      setTime(player.time + Math.min((now - last) / 1000, 0.25) * player.speed);
       player.frameMs.push(performance.now() - start);
       if (player.frameMs.length > 600) player.frameMs.shift();
       if (player.time >= makespan) pause();

@@ -1,7 +1,6 @@
 #include "duet/view/player_html.hpp"
 
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -49,26 +48,30 @@ json object(const scene::Object& o) {
   return {{"id", o.id}, {"shape", shape(o.shape)}, {"pose", pose(o.pose)}};
 }
 
-std::string linkOfBody(const robot::ArmModel& arm, const robot::CollisionBody& body) {
-  return body.link >= 0 ? arm.links[static_cast<std::size_t>(body.link)].name : "";
+const char* preshapeName(robot::HandPreshape preshape) {
+  switch (preshape) {
+    case robot::HandPreshape::Open:
+      return "open";
+    case robot::HandPreshape::Closed:
+      return "closed";
+    case robot::HandPreshape::Any:
+      break;
+  }
+  return "always";
 }
 
 json arm(const robot::RobotModel& robot, ArmId a) {
   const robot::ArmModel& m = robot.arms[a];
-  const HandPreshapes preshapes = handPreshapes(robot, a);
   json joints = json::array(), links = json::array(), bodies = json::array();
   for (const auto& j : m.joints)
     joints.push_back({{"name", j.name}, {"origin", pose(j.origin)}, {"axis", vector(j.axis)}});
   for (const auto& l : m.links)
     links.push_back({{"name", l.name}, {"joint", l.joint}, {"offset", pose(l.offset)}});
-  for (const auto& b : m.bodies) {
-    const std::string link = linkOfBody(m, b);
-    std::string show = "always";
-    if (!link.empty() && link == preshapes.open_link) show = "open";
-    if (!link.empty() && link == preshapes.closed_link) show = "closed";
-    bodies.push_back(
-        {{"link", b.link}, {"shape", shape(b.shape)}, {"origin", pose(b.origin)}, {"show", show}});
-  }
+  for (const auto& b : m.bodies)
+    bodies.push_back({{"link", b.link},
+                      {"shape", shape(b.shape)},
+                      {"origin", pose(b.origin)},
+                      {"show", preshapeName(b.preshape)}});
   return {{"name", m.name},
           {"base", pose(m.base_pose)},
           {"joints", std::move(joints)},
@@ -143,21 +146,6 @@ std::string inlineSvg(const std::string& svg) {
 }
 
 }  // namespace
-
-HandPreshapes handPreshapes(const robot::RobotModel& robot, ArmId a) {
-  HandPreshapes out;
-  if (robot.source.empty()) return out;
-  try {
-    const YAML::Node root = YAML::LoadFile(robot.source);
-    const YAML::Node preshapes = root["arms"][robot.arms[a].name]["hand_preshapes"];
-    if (!preshapes || !preshapes.IsMap()) return out;
-    if (preshapes["open"]) out.open_link = preshapes["open"].as<std::string>();
-    if (preshapes["closed"]) out.closed_link = preshapes["closed"].as<std::string>();
-  } catch (const YAML::Exception&) {
-    // loadRobot has read this file already; a key it does not know yet is simply not shown.
-  }
-  return out;
-}
 
 json playerData(const robot::RobotModel& robot, const scene::Scene& scene, const ViewPlan* plan) {
   json cell = json::array(), fixed = json::array(), objects = json::array();

@@ -193,9 +193,13 @@ std::string renderSceneSvg(const robot::RobotModel& robot, const scene::Scene& s
   for (int a = 0; a < kNumArms; ++a) {
     const robot::ArmModel& arm = robot.arms[a];
     const JointVector q = plan ? jointsAt(*plan, robot, a, settings.t) : arm.home;
+    const robot::HandPreshape hidden = plan && handClosed(*plan, a, settings.t)
+                                           ? robot::HandPreshape::Open
+                                           : robot::HandPreshape::Closed;
     std::vector<Pose> links(arm.links.size());
     robot::forwardKinematics(arm, q.data(), links.data());
     for (const auto& body : arm.bodies) {
+      if (body.preshape == hidden) continue;
       const Pose pose = body.link >= 0 ? links[static_cast<std::size_t>(body.link)] * body.origin
                                        : body.origin;
       Outline o = outline(body.shape, pose, project);

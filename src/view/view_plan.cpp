@@ -86,8 +86,27 @@ void readTrajectory(const Reader& r, const json& traj, const robot::ArmModel& ar
   }
 }
 
-ViewAction readAction(const Reader& r, const json& j, const robot::RobotModel& robot, ArmId arm,
-                      std::size_t step) {
+/// A plan for another scene with the same object names still says where it grasped them.
+void checkObjectPose(const Reader& r, const json& pose, const scene::Scene& scene, ObjectId object,
+                     const std::string& key) {
+  const json& xyz = r.array(r.at(pose, "xyz", key + "object_pose."), key + "object_pose.xyz");
+  if (xyz.size() != 3) r.fail(key + "object_pose.xyz", "expected [x, y, z]");
+  const Eigen::Vector3d planned(r.number(xyz[0], key + "object_pose.xyz"),
+                                r.number(xyz[1], key + "object_pose.xyz"),
+                                r.number(xyz[2], key + "object_pose.xyz"));
+  const auto& o = scene.objects[static_cast<std::size_t>(object)];
+  const Eigen::Vector3d at = o.pose.translation();
+  if ((planned - at).norm() > 1e-3) {
+    std::ostringstream what;
+    what << o.id << " was grasped at (" << planned.x() << ", " << planned.y() << ", "
+         << planned.z() << "), scene " << scene.name << " has it at (" << at.x() << ", " << at.y()
+         << ", " << at.z() << ") (a plan for another scene?)";
+    r.fail(key + "object_pose", what.str());
+  }
+}
+
+ViewAction readAction(const Reader& r, const json& j, const scene::Scene& scene,
+                      const robot::RobotModel& robot, ArmId arm, std::size_t step) {
   const std::string key = "steps[" + std::to_string(step) + "]." + armName(arm) + ".";
   ViewAction a;
   a.arm = arm;
@@ -98,6 +117,7 @@ ViewAction readAction(const Reader& r, const json& j, const robot::RobotModel& r
     r.fail(key + "action", "expected remove or grasp, got " + kind);
   a.remove = kind == "remove";
   if (j.contains("blocking_set")) a.blocking_set = r.objects(j["blocking_set"], key + "blocking_set");
+  if (j.contains("object_pose")) checkObjectPose(r, j["object_pose"], scene, a.object, key);
   if (!j.contains("trajectory")) return a;
   readTrajectory(r, j["trajectory"], robot.arms[arm], key + "trajectory.", a);
   a.grasp_t = r.number(r.at(j, "grasp_t", key), key + "grasp_t");
@@ -157,7 +177,7 @@ ViewPlan viewPlan(const json& j, const scene::Scene& scene, const robot::RobotMo
         label += "-";
         continue;
       }
-      ViewAction action = readAction(r, a, robot, arm, s);
+      ViewAction action = readAction(r, a, scene, robot, arm, s);
       label += (action.remove ? "remove " : "grasp ") + scene.objects[action.object].id;
       task::Action chosen;
       chosen.arm = arm;
@@ -214,6 +234,12 @@ JointVector jointsAt(const ViewPlan& plan, const robot::RobotModel& robot, ArmId
     return a.q[i - 1] + u * (a.q[i] - a.q[i - 1]);
   }
   return q;
+}
+
+bool handClosed(const ViewPlan& plan, ArmId arm, double t) {
+  for (const auto& a : plan.actions)
+    if (a.arm == arm && !a.t.empty() && t >= a.close_t && (!a.open_t || t < *a.open_t)) return true;
+  return false;
 }
 
 ObjectState objectAt(const ViewPlan& plan, const robot::RobotModel& robot,

@@ -102,6 +102,20 @@ try {
   const frame = await shots.mid2.page.evaluate(() => duetPlayer.benchmark(120));
   console.log(`     frame time (pose + draw, SwiftShader): ${frame.toFixed(2)} ms`);
   check(frame < 16, `frame time ${frame.toFixed(2)} ms < 16 ms`);
+  await shots.mid2.page.bringToFront();
+  const playback = await shots.mid2.page.evaluate(async () => {
+    duetPlayer.setTime(0);
+    duetPlayer.frameMs.length = 0;
+    duetPlayer.play();
+    await new Promise((resolve) => setTimeout(resolve, 2000));
+    duetPlayer.pause();
+    const f = duetPlayer.frameMs;
+    return { frames: f.length, mean: f.reduce((a, b) => a + b, 0) / Math.max(f.length, 1), time: duetPlayer.time };
+  });
+  // Frames delivered depend on SwiftShader's rasterising on this machine's shared cores; the
+  // player's own cost per frame is `mean`. A frame later than 0.25 s advances the clock 0.25 s.
+  console.log(`     playback: ${playback.frames} frames in 2 s, ${playback.mean.toFixed(2)} ms each to pose and draw`);
+  check(playback.time > 0.3 && playback.time < 2.5 && playback.frames >= 2, `playback advances the clock (t = ${playback.time.toFixed(2)} s after 2 s)`);
 } finally {
   await browser.close();
 }

@@ -9,19 +9,12 @@
 #include "duet/core/error.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
+#include "view/fixtures.hpp"
 
 namespace duet::view {
 namespace {
 
 using Points = std::vector<std::pair<double, double>>;
-
-const char* kScene = R"(name: small
-robot: dual_ur5
-objects:
-  - {id: B1, shape: box, size: [0.1, 0.2, 0.1], xyz: [0.6, 0.1, 0.05], rpy: [0, 0, 0.3]}
-  - {id: C1, shape: cylinder, radius: 0.03, height: 0.15, xyz: [0.5, -0.2, 0.075]}
-targets: [C1]
-)";
 
 /// The attribute `attr` of the element with id `id`.
 std::string attribute(const std::string& svg, const std::string& id, const std::string& attr) {
@@ -56,7 +49,7 @@ void expectPoints(Points got, Points want) {
 
 class RenderTest : public ::testing::Test {
  protected:
-  scene::Scene scene = io::parseScene(kScene, "small.yaml");
+  scene::Scene scene = io::parseScene(fixtures::kSmallScene, "small.yaml");
   robot::RobotModel robot = io::loadRobot("dual_ur5");
 };
 

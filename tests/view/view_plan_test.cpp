@@ -8,6 +8,7 @@
 #include "duet/core/error.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
+#include "view/fixtures.hpp"
 #include "duet/robot/kinematics.hpp"
 
 namespace duet::view {
@@ -15,17 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-const char* kScene = R"(name: small
-robot: dual_ur5
-objects:
-  - {id: B1, shape: box, size: [0.05, 0.05, 0.1], xyz: [0.6, 0.1, 0.05]}
-  - {id: C1, shape: cylinder, radius: 0.03, height: 0.15, xyz: [0.5, -0.2, 0.075]}
-targets: [C1]
-)";
-
 class ViewPlanTest : public ::testing::Test {
  protected:
-  scene::Scene scene = io::parseScene(kScene, "small.yaml");
+  scene::Scene scene = io::parseScene(fixtures::kSmallScene, "small.yaml");
   robot::RobotModel robot = io::loadRobot("dual_ur5");
 
   /// R1 removes B1: from home at t = 1 to `far` at t = 3 (grasp at 2), released at 3.

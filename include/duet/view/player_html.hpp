@@ -11,19 +11,12 @@ namespace duet::view {
 
 /// Everything the player draws, as the JSON it embeds: the table and cell bodies, fixed and
 /// removable objects (with their roles), per arm the kinematic chain (base pose, joint origins
-/// and axes, links, each collision body's link, shape and origin, the preshape it belongs to),
+/// and axes, links, each collision body's link, shape and origin, and when it shows: "always",
+/// or only while the hand is "open" / "closed" (robot::HandPreshape)),
 /// home, drop and the TCP at the drop, and the plan's steps and trajectories (null without a
 /// plan). Poses are [x, y, z, qx, qy, qz, qw] (m, unit quaternion), world z up.
 nlohmann::json playerData(const robot::RobotModel& robot, const scene::Scene& scene,
                           const ViewPlan* plan);
-
-/// The links of an arm whose bodies show only while the hand is open or only while it is
-/// closed: the robot description's optional `hand_preshapes: {open: LINK, closed: LINK}` under
-/// the arm's key ("" when absent).
-struct HandPreshapes {
-  std::string open_link, closed_link;
-};
-HandPreshapes handPreshapes(const robot::RobotModel& robot, ArmId arm);
 
 /// One self-contained HTML page (no network): three.js (Debian's libjs-three, or the file named
 /// by DUET_THREE_JS) and the player (<data dir>/viewer/) inlined, with playerData() and the

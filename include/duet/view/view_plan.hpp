@@ -45,7 +45,8 @@ struct ViewPlan {
 
 /// Reads a plan JSON (design.md) for `scene` and `robot`.
 /// @throws duet::Error (one line naming `path`) on unreadable or truncated JSON, a missing or
-///         mistyped key, an object id the scene does not have (a plan for another scene), or a
+///         mistyped key, an object id the scene does not have or an `object_pose` more than 1 mm
+///         from the scene's (a plan for another scene), or a
 ///         trajectory whose joint count differs from the arm's.
 ViewPlan readViewPlan(const std::string& path, const scene::Scene& scene,
                       const robot::RobotModel& robot);
@@ -56,6 +57,10 @@ ViewPlan viewPlan(const nlohmann::json& json, const scene::Scene& scene,
 /// The joint values of `arm` at time t (s): linear between the trajectory's points, the end of
 /// its last action after it, home before its first.
 JointVector jointsAt(const ViewPlan& plan, const robot::RobotModel& robot, ArmId arm, double t);
+
+/// True when the hand of `arm` is closed at time t: from an action's close_t until its open_t
+/// (to the end for a held target).
+bool handClosed(const ViewPlan& plan, ArmId arm, double t);
 
 /// Where a removable object is at time t: on the table until its grasp, carried by the hand
 /// from grasp_t, gone from release_t on (a target stays in the hand).
