@@ -34,6 +34,14 @@ int runPlan(const PlanOptions& options) {
     DUET_THROW_UNLESS(options.html_out.empty(),
                       options.file + ": --html: expected a geometric scene, got an abstract problem");
     const io::AbstractProblem problem = io::loadProblem(options.file);
+    if (!problem.implicit.empty()) {
+      std::string names;
+      for (ObjectId o : problem.implicit)
+        names += (names.empty() ? "" : ", ") + problem.objects.at(o);
+      std::cerr << "duet: " << options.file << ": " << names
+                << (problem.implicit.size() == 1 ? " has" : " have")
+                << " no paths entry: unreachable by every robot\n";
+    }
     task::AbstractOracle oracle(problem);
     task::TaskSettings settings;
     settings.optimal = options.optimal;
