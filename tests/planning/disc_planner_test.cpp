@@ -84,7 +84,7 @@ TEST_P(DiscPlanners, TargetBehindExactlyOneObstacle) {
   auto world = ringedTarget(false);
   DiscWorld& w = *world;
   auto planner = makeMotionPlanner(settingsFor(GetParam()), std::move(world));
-  MotionQuery q{0, 0, ActionKind::Grasp, {}};
+  MotionQuery q{0, 0, ActionKind::Grasp, {}, {}};
   const auto r = planner->query(q);
   ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
   EXPECT_EQ(r.blocking_set, setOf({1}));
@@ -99,8 +99,8 @@ TEST_P(DiscPlanners, TargetBehindExactlyOneObstacle) {
   expectPathRespectsBlockingSet(w, q, free);
   // Removing the object out of the way: free. (The plug overlaps the fixed ring: carrying it
   // would be a fixed collision, so it is unreachable.)
-  EXPECT_EQ(planner->query({0, 1, ActionKind::Remove, {}}).status, MotionStatus::Unreachable);
-  const MotionQuery plug{0, 2, ActionKind::Remove, {}};
+  EXPECT_EQ(planner->query({0, 1, ActionKind::Remove, {}, {}}).status, MotionStatus::Unreachable);
+  const MotionQuery plug{0, 2, ActionKind::Remove, {}, {}};
   const auto rp = planner->query(plug);
   ASSERT_EQ(rp.status, MotionStatus::Found) << rp.reason;
   EXPECT_TRUE(rp.blocking_set.none()) << rp.blocking_set.to_string();
@@ -111,7 +111,7 @@ TEST_P(DiscPlanners, TargetBehindTwoObstaclesThatMustBothGo) {
   auto world = ringedTarget(true);
   DiscWorld& w = *world;
   auto planner = makeMotionPlanner(settingsFor(GetParam()), std::move(world));
-  MotionQuery q{0, 0, ActionKind::Grasp, {}};
+  MotionQuery q{0, 0, ActionKind::Grasp, {}, {}};
   const auto r = planner->query(q);
   ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
   EXPECT_EQ(r.blocking_set, setOf({1, 2}));
@@ -143,11 +143,11 @@ TEST_P(DiscPlanners, RingWithAGapOnlyTheOtherArmCanUse) {
   auto world = gapForTheOtherArm();
   DiscWorld& w = *world;
   auto planner = makeMotionPlanner(settingsFor(GetParam()), std::move(world));
-  const MotionQuery q1{0, 0, ActionKind::Grasp, {}};
+  const MotionQuery q1{0, 0, ActionKind::Grasp, {}, {}};
   const auto r1 = planner->query(q1);
   ASSERT_EQ(r1.status, MotionStatus::Found) << r1.reason;
   expectPathRespectsBlockingSet(w, q1, r1);
-  const MotionQuery q2{1, 0, ActionKind::Grasp, {}};
+  const MotionQuery q2{1, 0, ActionKind::Grasp, {}, {}};
   const auto r2 = planner->query(q2);
   ASSERT_EQ(r2.status, MotionStatus::Found) << r2.reason;
   EXPECT_TRUE(r2.blocking_set.none()) << r2.blocking_set.to_string();
@@ -163,10 +163,10 @@ TEST_P(DiscPlanners, TargetReachableOnlyByR2) {
   auto world = gapForTheOtherArm();
   world->arms[0].approach_angles.clear();
   auto planner = makeMotionPlanner(settingsFor(GetParam()), std::move(world));
-  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}});
+  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}, {}});
   EXPECT_EQ(r1.status, MotionStatus::Unreachable);
   EXPECT_FALSE(r1.reason.empty());
-  EXPECT_EQ(planner->query({1, 0, ActionKind::Grasp, {}}).status, MotionStatus::Found);
+  EXPECT_EQ(planner->query({1, 0, ActionKind::Grasp, {}, {}}).status, MotionStatus::Found);
 }
 
 /// O1 inside a fixed ring whose wide gap holds a small removable O2: the point robot passes
@@ -185,17 +185,17 @@ TEST_P(DiscPlanners, CarriedObjectCollisionsCount) {
   auto world = carryBlocked();
   DiscWorld& w = *world;
   auto planner = makeMotionPlanner(settingsFor(GetParam()), std::move(world));
-  const MotionQuery grasp{0, 0, ActionKind::Grasp, {}};
+  const MotionQuery grasp{0, 0, ActionKind::Grasp, {}, {}};
   const auto rg = planner->query(grasp);
   ASSERT_EQ(rg.status, MotionStatus::Found) << rg.reason;
   EXPECT_EQ(rg.blocking_set, setOf({1}));
   expectPathRespectsBlockingSet(w, grasp, rg);
   // With O2 gone both are free.
-  const auto rg2 = planner->query({0, 0, ActionKind::Grasp, setOf({1})});
+  const auto rg2 = planner->query({0, 0, ActionKind::Grasp, setOf({1}), {}});
   ASSERT_EQ(rg2.status, MotionStatus::Found) << rg2.reason;
   EXPECT_TRUE(rg2.blocking_set.none()) << rg2.blocking_set.to_string();
-  expectPathRespectsBlockingSet(w, {0, 0, ActionKind::Grasp, setOf({1})}, rg2);
-  const MotionQuery remove{0, 0, ActionKind::Remove, {}};
+  expectPathRespectsBlockingSet(w, {0, 0, ActionKind::Grasp, setOf({1}), {}}, rg2);
+  const MotionQuery remove{0, 0, ActionKind::Remove, {}, {}};
   const auto rr = planner->query(remove);
   ASSERT_EQ(rr.status, MotionStatus::Found) << rr.reason;
   EXPECT_EQ(rr.blocking_set, setOf({1}));
@@ -209,7 +209,7 @@ TEST_P(DiscPlanners, SameSeedSameAnswersByteForByte) {
     std::string all;
     for (ObjectId o = 0; o < 4; ++o)
       for (auto kind : {ActionKind::Grasp, ActionKind::Remove})
-        all += serialize(planner->query({0, o, kind, {}}));
+        all += serialize(planner->query({0, o, kind, {}, {}}));
     if (run == 0)
       first = all;
     else
@@ -228,12 +228,12 @@ TEST(McrPlanner, GreedyNeverBeatsExactAndCachesLabels) {
     auto world = ringedTarget(true);
     DiscWorld& w = *world;
     auto planner = makeMotionPlanner(s, std::move(world));
-    const auto r = planner->query({0, 0, ActionKind::Grasp, {}});
+    const auto r = planner->query({0, 0, ActionKind::Grasp, {}, {}});
     ASSERT_EQ(r.status, MotionStatus::Found);
     EXPECT_GE(r.blocking_set.count(), 2u);
-    expectPathRespectsBlockingSet(w, {0, 0, ActionKind::Grasp, {}}, r);
+    expectPathRespectsBlockingSet(w, {0, 0, ActionKind::Grasp, {}, {}}, r);
     // The same query again reuses every cached label: only the shortcut re-checks.
-    const auto again = planner->query({0, 0, ActionKind::Grasp, {}});
+    const auto again = planner->query({0, 0, ActionKind::Grasp, {}, {}});
     EXPECT_EQ(again.blocking_set, r.blocking_set);
     EXPECT_LT(again.stats.collision_checks, r.stats.collision_checks);
   }

@@ -133,7 +133,7 @@ TEST_P(DualUr5Planners, TargetBehindExactlyOneObstacle) {
   const scene::Scene scene = pluggedRing(0.6, 0.3, 0.25, M_PI, 0.75, {0.0});
   collision::CollisionWorld world(dualUr5(), scene);
   auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
-  MotionQuery q{0, 0, ActionKind::Grasp, {}};
+  MotionQuery q{0, 0, ActionKind::Grasp, {}, {}};
   const auto r = planner->query(q);
   ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
   EXPECT_EQ(r.blocking_set, setOf({1}));
@@ -144,7 +144,7 @@ TEST_P(DualUr5Planners, TargetBehindExactlyOneObstacle) {
   EXPECT_TRUE(free.blocking_set.none()) << free.blocking_set.to_string();
   expectPathRespectsBlockingSet(world, q, free);
   // Removing the target (carried out through the gap) needs the plug gone too.
-  const MotionQuery remove{0, 0, ActionKind::Remove, {}};
+  const MotionQuery remove{0, 0, ActionKind::Remove, {}, {}};
   const auto rr = planner->query(remove);
   ASSERT_EQ(rr.status, MotionStatus::Found) << rr.reason;
   EXPECT_EQ(rr.blocking_set, setOf({1}));
@@ -155,7 +155,7 @@ TEST_P(DualUr5Planners, TargetBehindTwoObstaclesThatMustBothGo) {
   const scene::Scene scene = pluggedRing(0.6, 0.3, 0.28, M_PI, 0.75, {-0.22, 0.22});
   collision::CollisionWorld world(dualUr5(), scene);
   auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
-  MotionQuery q{0, 0, ActionKind::Grasp, {}};
+  MotionQuery q{0, 0, ActionKind::Grasp, {}, {}};
   const auto r = planner->query(q);
   ASSERT_EQ(r.status, MotionStatus::Found) << r.reason;
   EXPECT_EQ(r.blocking_set, setOf({1, 2}));
@@ -172,9 +172,9 @@ TEST_P(DualUr5Planners, RingWithAGapOnlyR2CanUse) {
   const scene::Scene scene = pluggedRing(0.6, 0.3, 0.25, -M_PI / 2, 0.75, {0.0}, 0.07, 0.4);
   collision::CollisionWorld world(dualUr5(), scene);
   auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
-  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}});
+  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}, {}});
   EXPECT_EQ(r1.status, MotionStatus::Unreachable);
-  MotionQuery q2{1, 0, ActionKind::Grasp, {}};
+  MotionQuery q2{1, 0, ActionKind::Grasp, {}, {}};
   const auto r2 = planner->query(q2);
   ASSERT_EQ(r2.status, MotionStatus::Found) << r2.reason;
   EXPECT_EQ(r2.blocking_set, setOf({1}));
@@ -212,10 +212,10 @@ TEST_P(DualUr5Planners, TargetReachableOnlyByR2) {
   ASSERT_TRUE(grasp::graspCandidates(world, 0, 0).empty());
   ASSERT_FALSE(grasp::graspCandidates(world, 1, 0).empty());
   auto planner = makeMotionPlanner(settingsFor(GetParam()), world);
-  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}});
+  const auto r1 = planner->query({0, 0, ActionKind::Grasp, {}, {}});
   EXPECT_EQ(r1.status, MotionStatus::Unreachable);
   EXPECT_EQ(r1.reason, "no reachable grasp");
-  const MotionQuery q2{1, 0, ActionKind::Remove, {}};
+  const MotionQuery q2{1, 0, ActionKind::Remove, {}, {}};
   const auto r2 = planner->query(q2);
   ASSERT_EQ(r2.status, MotionStatus::Found) << r2.reason;
   EXPECT_TRUE(r2.blocking_set.none());
@@ -232,7 +232,7 @@ TEST_P(DualUr5Planners, SameSceneSameSeedSameAnswersByteForByte) {
     for (ArmId arm = 0; arm < kNumArms; ++arm)
       for (ObjectId o : {0, 1, 4})
         all += serialize(
-            planner->query({arm, o, o == 0 ? ActionKind::Grasp : ActionKind::Remove, {}}));
+            planner->query({arm, o, o == 0 ? ActionKind::Grasp : ActionKind::Remove, {}, {}}));
     if (run == 0)
       first = all;
     else
@@ -247,7 +247,7 @@ TEST_P(DualUr5Planners, QueryAllEqualsSequentialQueries) {
   std::vector<MotionQuery> queries;
   for (ObjectId o : {0, 4, 1})
     for (ArmId arm = 0; arm < kNumArms; ++arm)
-      queries.push_back({arm, o, o == 0 ? ActionKind::Grasp : ActionKind::Remove, {}});
+      queries.push_back({arm, o, o == 0 ? ActionKind::Grasp : ActionKind::Remove, {}, {}});
   std::string sequential, batched;
   std::array<std::uint64_t, kNumArms> seq_checks{}, batch_checks{};
   {
@@ -279,9 +279,9 @@ TEST_P(DualUr5Planners, QueryAllReportsTheFirstErrorInQueryOrder) {
   const scene::Scene scene = ringWithGap();
   const ObjectId bad = static_cast<ObjectId>(scene.objects.size()) + 3;
   const std::vector<MotionQuery> queries = {
-      {0, 4, ActionKind::Remove, {}},       {1, 4, ActionKind::Remove, {}},
-      {0, 1, ActionKind::Remove, {}},       {1, bad, ActionKind::Remove, {}},
-      {0, bad + 1, ActionKind::Remove, {}}, {1, 1, ActionKind::Remove, {}}};
+      {0, 4, ActionKind::Remove, {}, {}},       {1, 4, ActionKind::Remove, {}, {}},
+      {0, 1, ActionKind::Remove, {}, {}},       {1, bad, ActionKind::Remove, {}, {}},
+      {0, bad + 1, ActionKind::Remove, {}, {}}, {1, 1, ActionKind::Remove, {}, {}}};
   const auto firstError = [&](bool batched) {
     collision::CollisionWorld world(dualUr5(), scene);
     PlannerSettings settings = settingsFor(GetParam());
@@ -354,7 +354,7 @@ TEST_P(DualUr5Planners, EveryPathCertifiesFreeWithItsBlockingSetGone) {
       for (ObjectId o = 0; o < static_cast<ObjectId>(scene.objects.size()); ++o)
         for (auto kind : {ActionKind::Grasp, ActionKind::Remove}) {
           if (o > 3 && kind == ActionKind::Grasp) continue;  // keep the test short
-          const MotionQuery q{arm, o, kind, {}};
+          const MotionQuery q{arm, o, kind, {}, {}};
           const auto r = planner->query(q);
           if (r.status != MotionStatus::Found) continue;
           ++found;
@@ -377,7 +377,7 @@ TEST(DualUr5Mcr, NeverLargerThanRrtConnectOnTheRing) {
   auto mcr = makeMotionPlanner(settingsFor(PlannerKind::Mcr), w1);
   auto rrt = makeMotionPlanner(settingsFor(PlannerKind::RrtConnect), w2);
   for (ArmId arm = 0; arm < kNumArms; ++arm) {
-    const MotionQuery q{arm, 0, ActionKind::Grasp, {}};
+    const MotionQuery q{arm, 0, ActionKind::Grasp, {}, {}};
     const auto a = mcr->query(q), b = rrt->query(q);
     ASSERT_EQ(a.status, MotionStatus::Found);
     if (b.status == MotionStatus::Found) {
