@@ -106,7 +106,10 @@ bool touch(const Geom& a, const Geom& b, std::uint64_t& pair_checks) {
   return result.isCollision();
 }
 
-void linkPoses(const robot::ArmModel& arm, const JointVector& q, std::vector<Pose>& links) {
+namespace {
+
+/// Joint frame j = frame j-1 * origin_j * Rot(axis_j, q_j), frame -1 = base_pose.
+std::vector<Pose> jointFrames(const robot::ArmModel& arm, const JointVector& q) {
   std::vector<Pose> frames(arm.joints.size());
   Pose current = arm.base_pose;
   for (std::size_t j = 0; j < arm.joints.size(); ++j) {
@@ -115,12 +118,23 @@ void linkPoses(const robot::ArmModel& arm, const JointVector& q, std::vector<Pos
         Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], arm.joints[j].axis.normalized()));
     frames[j] = current;
   }
+  return frames;
+}
+
+void linkPoses(const robot::ArmModel& arm, const std::vector<Pose>& frames,
+               std::vector<Pose>& links) {
   links.resize(arm.links.size());
   for (std::size_t l = 0; l < arm.links.size(); ++l) {
     const auto& link = arm.links[l];
     links[l] = (link.joint < 0 ? arm.base_pose : frames[static_cast<std::size_t>(link.joint)]) *
                link.offset;
   }
+}
+
+}  // namespace
+
+void linkPoses(const robot::ArmModel& arm, const JointVector& q, std::vector<Pose>& links) {
+  linkPoses(arm, jointFrames(arm, q), links);
 }
 
 Pose tcpOf(const robot::ArmModel& arm, const std::vector<Pose>& links) {
@@ -158,17 +172,13 @@ std::vector<double> leverBounds(const robot::ArmModel& arm, double carried_reach
 
 std::vector<double> axisDistances(const robot::ArmModel& arm, const JointVector& q,
                                   const Pose& tcp_T_object, double object_radius) {
+  const std::vector<Pose> frames = jointFrames(arm, q);
   std::vector<Pose> links;
-  linkPoses(arm, q, links);
-  // Joint frames again (linkPoses keeps only the links'): origin and axis of each joint.
+  linkPoses(arm, frames, links);
   std::vector<Eigen::Vector3d> origin, axis;
-  Pose current = arm.base_pose;
   for (std::size_t j = 0; j < arm.joints.size(); ++j) {
-    current = current * arm.joints[j].origin;
-    current.rotate(
-        Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], arm.joints[j].axis.normalized()));
-    origin.push_back(current.translation());
-    axis.push_back(current.linear() * arm.joints[j].axis.normalized());
+    origin.push_back(frames[j].translation());
+    axis.push_back(frames[j].linear() * arm.joints[j].axis.normalized());
   }
   std::vector<double> out(arm.joints.size(), 0.0);
   const auto reach = [&](const Eigen::Vector3d& centre, double radius, int last_joint) {
