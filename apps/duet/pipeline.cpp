@@ -45,6 +45,8 @@ void planGeometric(GeometricRun& run, const PipelineOptions& options) {
   planner_settings.kind = planning::parsePlannerKind(options.planner);
   planner_settings.seed = options.seed.value_or(run.scene.seed);
   if (run.robot.roadmap_size > 0) planner_settings.roadmap_size = run.robot.roadmap_size;
+  if (run.robot.roadmap_budget > 0) planner_settings.roadmap_budget = run.robot.roadmap_budget;
+  if (options.budget) planner_settings.roadmap_budget = *options.budget;
   auto planner = planning::makeMotionPlanner(planner_settings, *run.world, run.known_grasps);
 
   task::TaskSettings settings;

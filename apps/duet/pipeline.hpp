@@ -19,6 +19,7 @@ struct PipelineOptions {
   std::string planner = "mcr";
   std::optional<std::uint64_t> seed;  ///< overrides the scene's
   bool optimal = false;
+  std::optional<int> budget;  ///< mcr's roadmap budget (vertices per arm); overrides the robot's
 };
 
 /// One run of Duet's whole job on a geometric scene: load and check, plan motions and tasks,

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "duet/core/error.hpp"
 #include "duet/io/problem_io.hpp"
+#include "duet/planning/planner_settings.hpp"
 #include "duet/task/abstract_oracle.hpp"
 #include "duet/task/task_planner.hpp"
 #include "output.hpp"
@@ -23,6 +24,7 @@ struct PlanOptions {
   std::string planner = "mcr";
   std::optional<std::uint64_t> seed;
   bool optimal = false;
+  std::optional<int> budget;
   OutputOptions output;
   std::string html_out;
   bool quiet = false;
@@ -31,8 +33,9 @@ struct PlanOptions {
 int runPlan(const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (isAbstractProblemFile(options.file)) {
-    DUET_THROW_UNLESS(options.html_out.empty(),
-                      options.file + ": --html: expected a geometric scene, got an abstract problem");
+    DUET_THROW_UNLESS(
+        options.html_out.empty(),
+        options.file + ": --html: expected a geometric scene, got an abstract problem");
     const io::AbstractProblem problem = io::loadProblem(options.file);
     if (!problem.implicit.empty()) {
       std::string names;
@@ -56,7 +59,8 @@ int runPlan(const PlanOptions& options) {
 
   auto loaded = loadGeometric(options.file);
   GeometricRun& run = *loaded;
-  planGeometric(run, PipelineOptions{options.planner, options.seed, options.optimal});
+  planGeometric(run,
+                PipelineOptions{options.planner, options.seed, options.optimal, options.budget});
   PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, run.objectNames(),
                     secondsSince(t0)};
   std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
@@ -78,6 +82,12 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"mcr", "rrtconnect"}));
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
+  cmd->add_option("--budget", options->budget,
+                  "mcr: roadmap vertices per arm it may grow to before answering \"no solution\" "
+                  "(default " +
+                      std::to_string(planning::PlannerSettings{}.roadmap_budget) +
+                      ", or the robot file's roadmap_budget)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");
   cmd->add_option("--dot", options->output.dot_out, "write the task graph as Graphviz DOT");
   cmd->add_option("--svg", options->output.svg_out, "render the task graph as SVG");

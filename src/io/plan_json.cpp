@@ -222,6 +222,7 @@ nlohmann::json planToJson(const task::Plan& plan, const execution::TimedPlan* ti
   stats["removals"] = removals;
   stats["steps"] = solved ? plan.steps.size() : 0;
   stats["search"] = plan.search;
+  stats["expansions"] = plan.expansions;
   if (options.include_wall_times) stats["planning_time_s"] = plan.planning_time_s;
   if (timed && solved) {
     stats["makespan"] = w.round(timed->makespan);

@@ -427,7 +427,9 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
   }
   Reader reader{file};
   if (!root.IsMap()) fail(file, root, "(top level)", "expected a map, got " + describe(root));
-  reader.allowOnly(root, "", {"name", "urdf", "table_link", "lift_height", "roadmap_size", "arms"});
+  reader.allowOnly(
+      root, "",
+      {"name", "urdf", "table_link", "lift_height", "roadmap_size", "roadmap_budget", "arms"});
 
   RobotModel model;
   model.source = file;
@@ -438,11 +440,14 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
       fail(file, root["lift_height"], "lift_height", "expected a number >= 0 (m)");
   }
 
-  if (root["roadmap_size"]) {
-    const double n = reader.number(root["roadmap_size"], "roadmap_size");
-    if (!(n >= 1 && n <= 100000 && n == std::floor(n)))
-      fail(file, root["roadmap_size"], "roadmap_size", "expected a whole number in [1, 100000]");
-    model.roadmap_size = static_cast<int>(n);
+  for (const auto& [key, value] :
+       {std::pair<const char*, int*>{"roadmap_size", &model.roadmap_size},
+        {"roadmap_budget", &model.roadmap_budget}}) {
+    if (!root[key]) continue;
+    const double n = reader.number(root[key], key);
+    if (!(n >= 1 && n <= 1000000 && n == std::floor(n)))
+      fail(file, root[key], key, "expected a whole number in [1, 1000000]");
+    *value = static_cast<int>(n);
   }
 
   const YAML::Node urdf_node = reader.required(root, "", "urdf");

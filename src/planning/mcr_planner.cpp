@@ -260,10 +260,106 @@ struct McrPlanner::Impl {
     return rm;
   }
 
-  void densify(ArmId arm, Roadmap& rm) {
-    const int first = static_cast<int>(rm.q.size());
-    sampleVertices(arm, rm, settings.densify_samples);
-    // New vertices connect to their k nearest; old vertices gain edges to close new ones.
+  /// Draws samples around `anchors` (round robin, Gaussian per joint with a standard deviation
+  /// cycling through kNearSigma) until `count` more vertices valid w.r.t. fixed geometry exist.
+  void sampleNear(ArmId arm, Roadmap& rm, const std::vector<const JointVector*>& anchors,
+                  int count) {
+    static constexpr std::array<double, 3> kNearSigma{0.1, 0.3, 0.7};
+    if (anchors.empty()) return;
+    const int dof = static_cast<int>(rm.lo.size());
+    JointVector q(dof);
+    const long max_attempts = 50L * count + 100;
+    int added = 0;
+    for (long attempt = 0; attempt < max_attempts && added < count; ++attempt) {
+      const auto k = static_cast<std::size_t>(attempt) % anchors.size();
+      const double sigma =
+          kNearSigma[(static_cast<std::size_t>(attempt) / anchors.size()) % kNearSigma.size()];
+      for (int j = 0; j < dof; ++j) {
+        // Box-Muller: the same numbers with every standard library.
+        const double u1 = 1.0 - uniform01(rm.rng), u2 = uniform01(rm.rng);
+        const double g = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+        q[j] = std::clamp((*anchors[k])[j] + sigma * g, rm.lo[j], rm.hi[j]);
+      }
+      const auto r = world.checkState(arm, q, nullptr);
+      if (r.fixed_collision) continue;
+      addVertex(rm, q, r.hits);
+      ++added;
+    }
+  }
+
+  /// The configurations growth samples around, for `oc`'s candidates: the pre-grasp, the lift
+  /// and the retreats (the joint motion grasp -> pre-grasp extended 1 to 4 times beyond the
+  /// pre-grasp: the way out of a shelf is back along the approach).
+  static void addAnchors(const ObjectCache& oc, const Roadmap& rm, std::vector<JointVector>& out) {
+    for (const CandCache& cc : oc.cands) {
+      const auto& g = cc.cand.grasp;
+      out.push_back(g.pregrasp);
+      out.push_back(g.lift);
+      for (double s : {1.0, 2.0, 3.0, 4.0})
+        out.push_back((g.pregrasp + s * (g.pregrasp - g.grasp)).cwiseMax(rm.lo).cwiseMin(rm.hi));
+    }
+  }
+
+  /// Adds up to `count` vertices valid w.r.t. fixed geometry: with anchors, each anchor itself
+  /// (where new and valid) and Gaussian samples around them for half, uniform samples for the
+  /// rest; then connects them.
+  void growBy(ArmId arm, Roadmap& rm, int count, const std::vector<JointVector>& anchors) {
+    const int n = static_cast<int>(rm.q.size());
+    const auto added = [&] { return static_cast<int>(rm.q.size()) - n; };
+    const int near = anchors.empty() ? 0 : count / 2;
+    for (const JointVector& q : anchors) {
+      if (added() >= near) break;
+      if (std::find(rm.q.begin(), rm.q.end(), q) != rm.q.end()) continue;
+      const auto r = world.checkState(arm, q, nullptr);
+      if (!r.fixed_collision) addVertex(rm, q, r.hits);
+    }
+    std::vector<const JointVector*> around;
+    for (const JointVector& q : anchors) around.push_back(&q);
+    sampleNear(arm, rm, around, near - added());
+    sampleVertices(arm, rm, count - added());
+    connectNew(arm, rm, n);
+  }
+
+  /// One step of the budget (MotionPlanner::expand): doubles a built roadmap, up to
+  /// settings.roadmap_budget vertices, half of the new vertices around the grasps of the
+  /// objects queried so far (where the narrow passages are: under a shelf's board, between
+  /// close objects), half uniform. Vertices, edges and grasp connections are only ever added,
+  /// so every path of the smaller graph is still there: a query's smallest blocking set can
+  /// only shrink.
+  bool grow(ArmId arm) {
+    Roadmap& rm = roadmaps[static_cast<std::size_t>(arm)];
+    if (!rm.built) return false;
+    const int n = static_cast<int>(rm.q.size());
+    const int count = std::min(n, budgetVertices() - n);
+    if (count <= 0) return false;
+    std::vector<JointVector> anchors;
+    for (const ObjectCache& oc : objects[static_cast<std::size_t>(arm)])
+      addAnchors(oc, rm, anchors);
+    growBy(arm, rm, count, anchors);
+    ++rm.stats.growth_rounds;
+    return static_cast<int>(rm.q.size()) > n;
+  }
+
+  int budgetVertices() const {
+    return std::max(settings.roadmap_budget, settings.roadmap_size + 2);  // + home and drop
+  }
+
+  /// A query that found no path at all adds settings.densify_samples vertices (within the
+  /// budget), half around its object's grasps; false when the budget is spent.
+  bool densify(ArmId arm, Roadmap& rm, const ObjectCache& oc) {
+    const int count =
+        std::min(settings.densify_samples, budgetVertices() - static_cast<int>(rm.q.size()));
+    if (count <= 0) return false;
+    std::vector<JointVector> anchors;
+    addAnchors(oc, rm, anchors);
+    growBy(arm, rm, count, anchors);
+    ++rm.stats.densify_rounds;
+    return true;
+  }
+
+  /// Vertices from `first` on connect to their k nearest (old vertices gain edges to close new
+  /// ones); the graph's caches are renewed.
+  void connectNew(ArmId arm, Roadmap& rm, int first) {
     const int n = static_cast<int>(rm.q.size());
     for (int i = first; i < n; ++i) {
       const auto nn = nearest(rm, rm.q[static_cast<std::size_t>(i)], n, i);
@@ -273,7 +369,6 @@ struct McrPlanner::Impl {
       for (auto& e : rm.edges)
         if (e.state == kUnknown) evaluateRoadmapEdge(arm, rm, e);
     ++rm.version;
-    ++rm.stats.densify_rounds;
     rm.dh_known = false;
   }
 
@@ -324,6 +419,11 @@ struct McrPlanner::Impl {
               if (o.v == v) conn = o;  // keep what is known
             conns.push_back(conn);
           }
+          // Connections are never dropped (the roadmap only grows): the graph searched after a
+          // growth contains the one before.
+          for (const Conn& o : old)
+            if (std::none_of(conns.begin(), conns.end(), [&](const Conn& c) { return c.v == o.v; }))
+              conns.push_back(o);
         };
         connect(cc.cand.grasp.pregrasp, {0}, cc.pre_conns);
         for (std::size_t i = 0; i < cc.pre_conns.size(); ++i)
@@ -661,6 +761,17 @@ void McrPlanner::prepare(ArmId arm) {
   for (ObjectId o = 0; o < impl_->world.numObjects(); ++o) impl_->objectCache(arm, o, rm);
   impl_->ensureDropHome(arm, rm);
 }
+bool McrPlanner::expand() {
+  bool grown = false;
+  for (ArmId arm = 0; arm < kNumArms; ++arm) grown = impl_->grow(arm) || grown;
+  return grown;
+}
+std::string McrPlanner::budgetNote() const {
+  std::size_t most = 0;
+  for (const auto& rm : impl_->roadmaps) most = std::max(most, rm.q.size());
+  return "mcr roadmaps of up to " + std::to_string(most) + " vertices per arm, budget " +
+         std::to_string(impl_->budgetVertices()) + " (--budget)";
+}
 RoadmapStats McrPlanner::roadmapStats(ArmId arm) const {
   const Roadmap& rm = impl_->roadmaps.at(static_cast<std::size_t>(arm));
   RoadmapStats s = rm.stats;
@@ -779,8 +890,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
                              settings.max_labels, q.avoid);
         ++result.stats.paths_computed;
       }
-      if (sr.found || densified >= settings.max_densify_rounds) break;
-      densify(q.arm, rm);
+      if (sr.found || densified >= settings.max_densify_rounds || !densify(q.arm, rm, *oc)) break;
       ++densified;
       oc = &objectCache(q.arm, q.object, rm);
     }

@@ -22,6 +22,10 @@ std::array<ArcAnswer, kNumArms> queryObject(planning::MotionPlanner& planner,
                                             const TaskProblem& problem, ObjectId object,
                                             std::array<ArmStats, kNumArms>& stats);
 
+/// Adds one answer's counts to its arm's statistics (`wall`: the batch's wall time, for
+/// planners that do not time their queries).
+void addQueryStats(ArmStats& stats, const planning::MotionResult& result, double wall);
+
 /// Every arm of `node` is Null as unreachable or not the assigned arm (not by loops or dead
 /// children).
 bool unreachableByEveryArm(const GraphNode& node);
@@ -61,6 +65,24 @@ CompleteSearchResult completeBacktracking(planning::MotionPlanner& planner,
 CompleteSearchResult removalClosure(planning::MotionPlanner& planner, const TaskProblem& problem,
                                     ManipulationTaskGraph& graph,
                                     std::array<ArmStats, kNumArms>& stats);
+
+/// What the re-query closure found: the plan's steps, in order.
+struct RequeryResult {
+  bool found = false;
+  std::vector<Step> steps;
+  std::size_t queries = 0;  ///< motion queries asked
+};
+
+/// The re-query closure (Plan::search "requery"): removalClosure's decision, but each removal
+/// and grasp is decided by asking the planner with the objects gone before it
+/// (MotionQuery::gone) instead of by G's blocking sets, which were found with nothing gone. A
+/// smallest set with nothing gone that holds an object no arm can take first does not mean
+/// every path needs that object: with others gone, another path may need nothing (a target
+/// ringed by four objects: the two on the far side are in its smallest set, the two on the
+/// near side are enough once gone). The plan it finds removes every object it can, each
+/// action waiting for all removals before it; complete when the planner's answers are.
+RequeryResult requeryClosure(planning::MotionPlanner& planner, const TaskProblem& problem,
+                             std::array<ArmStats, kNumArms>& stats);
 
 /// The exact search behind TaskSettings::optimal; the answers of objects explored in `known`
 /// are taken from it rather than asked again. Plan::search "exact".

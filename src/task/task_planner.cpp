@@ -67,17 +67,12 @@ std::array<ArcAnswer, kNumArms> queryObject(planning::MotionPlanner& planner,
   // Both arms' queries at once: a planner may answer them concurrently.
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<planning::MotionResult> results = planner.queryAll(queries);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const ArmId arm = queries[i].arm;
     const planning::MotionResult& result = results.at(i);
     ArcAnswer& a = answers[arm];
-    ArmStats& s = stats[arm];
-    ++s.queries;
-    s.paths_computed += result.stats.paths_computed;
-    s.total_time_s += result.stats.time_s > 0.0 ? result.stats.time_s : wall;
-    s.collision_checks += result.stats.collision_checks;
+    addQueryStats(stats[arm], result, wall);
     a.proven = result.proven;
     if (result.status == planning::MotionStatus::Found) {
       a.reachable = true;
@@ -89,6 +84,13 @@ std::array<ArcAnswer, kNumArms> queryObject(planning::MotionPlanner& planner,
     }
   }
   return answers;
+}
+
+void addQueryStats(ArmStats& stats, const planning::MotionResult& result, double wall) {
+  ++stats.queries;
+  stats.paths_computed += result.stats.paths_computed;
+  stats.total_time_s += result.stats.time_s > 0.0 ? result.stats.time_s : wall;
+  stats.collision_checks += result.stats.collision_checks;
 }
 
 bool unreachableByEveryArm(const GraphNode& node) {
@@ -128,10 +130,11 @@ std::string unprovenAnswer(const ManipulationTaskGraph& graph,
       const ArcAnswer& a = graph.answer(x, r);
       if (a.proven) continue;
       const std::string what = armName(r) + " on " + planner.objectName(x);
-      return a.reachable ? what + ": its blocking set is only the smallest found within the "
-                                  "motion planner's budget"
-                         : what + " is unreachable only within the motion planner's budget (" +
-                               a.reason + ")";
+      const std::string note = planner.budgetNote();
+      const std::string budget =
+          "the motion planner's budget" + (note.empty() ? "" : " (" + note + ")");
+      return a.reachable ? what + ": its blocking set is only the smallest found within " + budget
+                         : what + " is unreachable only within " + budget + " (" + a.reason + ")";
     }
   }
   return "";
@@ -182,10 +185,26 @@ Plan planDefault(planning::MotionPlanner& planner, const TaskProblem& problem,
     DistributionResult distribution = taskDistribution(graph, found.sa);
     DUET_THROW_UNLESS(distribution.ok,
                       "task planner: taskDistribution could not order a complete search's "
-                      "actions: " + distribution.reason);
+                      "actions: " +
+                          distribution.reason);
     plan.status = PlanStatus::Solved;
     plan.reason.clear();
     plan.steps = std::move(distribution.steps);
+    return plan;
+  }
+  // A target that no allowed arm can reach, by exact answers (no reachable grasp), proves the
+  // "no" by itself, whatever else the search relied on.
+  for (ObjectId t : problem.targets) {
+    if (!graph.explored(t)) continue;
+    bool proven_unreachable = true;
+    for (ArmId r = 0; r < kNumArms; ++r) {
+      const ArcAnswer& a = graph.answer(t, r);
+      if (a.reachable || !a.proven) proven_unreachable = false;
+    }
+    if (!proven_unreachable) continue;
+    const std::string name = planner.objectName(t) + ": ";
+    if (plan.reason.rfind(name, 0) != 0)
+      plan.reason = name + detail::describeNullArcs(graph.node(t));
     return plan;
   }
   const std::string note = detail::unprovenAnswer(graph, planner);
@@ -196,14 +215,43 @@ Plan planDefault(planning::MotionPlanner& planner, const TaskProblem& problem,
   return plan;
 }
 
+/// A "no" that is not proven is decided again by the re-query closure; true when it found a plan.
+bool solveByRequery(planning::MotionPlanner& planner, const TaskProblem& problem, Plan& plan) {
+  detail::RequeryResult found = detail::requeryClosure(planner, problem, plan.stats);
+  if (!found.found) return false;
+  plan.status = PlanStatus::Solved;
+  plan.reason.clear();
+  plan.proven = true;
+  plan.search = "requery";
+  plan.steps = std::move(found.steps);
+  return true;
+}
+
 }  // namespace
 
 Plan planTasks(planning::MotionPlanner& planner, const TaskProblem& problem,
                const TaskSettings& settings) {
   detail::validateProblem(problem, planner);
   const auto t0 = std::chrono::steady_clock::now();
-  Plan plan = settings.optimal ? detail::planOptimal(planner, problem, settings)
-                               : planDefault(planner, problem, settings);
+  const auto plan_once = [&] {
+    Plan p = settings.optimal ? detail::planOptimal(planner, problem, settings)
+                              : planDefault(planner, problem, settings);
+    if (p.status == PlanStatus::NoSolution && !p.proven && settings.complete && planner.geometric())
+      solveByRequery(planner, problem, p);
+    return p;
+  };
+  Plan plan = plan_once();
+  // "No" only once the motion planner's budget is spent: each expansion can only shrink the
+  // blocking sets (MotionPlanner::expand), so the task search is run again on the new answers.
+  int expansions = 0;
+  while (plan.status == PlanStatus::NoSolution && !plan.proven && settings.complete &&
+         planner.expand()) {
+    ++expansions;
+    Plan again = plan_once();
+    addStats(again.stats, plan.stats);
+    plan = std::move(again);
+  }
+  plan.expansions = expansions;
   if (plan.status == PlanStatus::NoSolution && plan.proven) plan.reason += " (proven)";
   plan.planning_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -10,6 +10,7 @@ set_tests_properties(cli.soak PROPERTIES TIMEOUT 900
 add_test(NAME cli.experiments COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiments_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 # Mutations of a real plan, one per validator rule: each must fail validation.
 add_test(NAME cli.mutations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.experiments PROPERTIES TIMEOUT 600)
 set_tests_properties(cli.mutations PROPERTIES TIMEOUT 300)
 # The independent re-simulation's own kernels and whole-plan cases (scripts/resim*.py).
 add_test(NAME resim.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/resim)

@@ -3,6 +3,10 @@
 #  1. Each shipped scene plans (exit 0) with both planners, the plan validates (exit 0) and
 #     re-simulates clean under scripts/resim.py; mcr gives the paper's steps.
 #  2. The abstract problems of Fig. 1 and Experiments 1 and 2 print the paper's step tables.
+#  3. Issue 12's scenes (data/scenes/clutter: a shelf, a ringed target, cubbies), where mcr on
+#     its first roadmap said "no" though a plan exists, plan and validate as in 1 (rrtconnect is
+#     the independent witness that a plan exists); with no budget to grow into, mcr's "no" says
+#     it is not proven and names the budget.
 # Usage: experiments_test.sh DUET_BINARY SOURCE_DIR
 set -u
 duet=$1
@@ -16,10 +20,10 @@ fail() {
   failures=$((failures + 1))
 }
 
-for scene in fig1_planar experiment1 experiment2; do
+for scene in fig1_planar experiment1 experiment2 clutter/shelf clutter/ring clutter/cubbies; do
   file=$src/data/scenes/$scene.yaml
   for planner in mcr rrtconnect; do
-    plan=$tmp/$scene-$planner.json
+    plan=$tmp/$(basename "$scene")-$planner.json
     "$duet" plan "$file" --planner "$planner" --json "$plan" -q 2>"$tmp/err"
     rc=$?
     if [ "$rc" -ne 0 ]; then
@@ -53,6 +57,7 @@ for scene in fig1_planar experiment1 experiment2; do
 2 grasp O2 grasp O1" ;;
     fig1_planar) want="1 remove O4 -
 2 grasp O1 grasp O2" ;;
+    *) continue ;;
   esac
   if [ "$got" = "$want" ]; then
     echo "ok: $scene gives the paper's steps"
@@ -61,6 +66,14 @@ for scene in fig1_planar experiment1 experiment2; do
     printf 'expected:\n%s\ngot:\n%s\n' "$want" "$got"
   fi
 done
+
+"$duet" plan "$src/data/scenes/clutter/shelf.yaml" --budget 300 --json "$tmp/small.json" -q 2>/dev/null
+rc=$?
+if [ "$rc" -eq 1 ] && grep -q 'not proven.*budget 302 (--budget)' "$tmp/small.json"; then
+  echo "ok: shelf with --budget 300 says no, not proven, naming the budget"
+elif [ "$rc" -ne 0 ]; then
+  fail "shelf --budget 300: exit $rc, $(grep -o '"reason":[^}]*' "$tmp/small.json")"
+fi
 
 # Step tables: "step R1 R2" rows, whitespace-normalised.
 steps() {

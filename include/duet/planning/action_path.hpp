@@ -12,8 +12,9 @@ namespace duet::planning {
 enum class ActionKind { Remove, Grasp };
 
 /// The joint-space path of a whole action, as straight segments between waypoints:
-/// home -> ... -> pre-grasp -> grasp (hand closes) -> lift -> ... -> drop (hand opens) -> ... -> home
-/// for a removal; home -> ... -> grasp -> lift -> ... -> home (carried back, held) for a target.
+/// home -> ... -> pre-grasp -> grasp (hand closes) -> lift -> ... -> drop (hand opens) -> ... ->
+/// home for a removal; home -> ... -> grasp -> lift -> ... -> home (carried back, held) for a
+/// target.
 struct ActionPath {
   ArmId arm = 0;
   ObjectId object = -1;

@@ -18,6 +18,7 @@ struct RoadmapStats {
   double build_time_s = 0.0;
   std::uint64_t build_collision_checks = 0;
   int densify_rounds = 0;
+  int growth_rounds = 0;  ///< MotionPlanner::expand steps that grew this roadmap
 };
 
 /// Duet's obstacle-aware planner (the default, `--planner mcr`). One roadmap per arm, built on
@@ -53,6 +54,9 @@ class McrPlanner final : public MotionPlanner {
   /// Per-scene preprocessing of `arm` now (otherwise queries do it as they need it): builds
   /// the roadmap, computes every object's grasp candidates and the drop -> home path.
   void prepare(ArmId arm) override;
+  /// Doubles each built roadmap up to settings.roadmap_budget (see PlannerSettings).
+  bool expand() override;
+  std::string budgetNote() const override;
   RoadmapStats roadmapStats(ArmId arm) const;
 
  private:

@@ -40,10 +40,10 @@ struct MotionStats {
 /// the planner found over the object's grasps.
 struct MotionResult {
   MotionStatus status = MotionStatus::Unreachable;
-  ObjectSet blocking_set;             ///< the paper's SO_ij; never contains `object` or `gone`
+  ObjectSet blocking_set;                  ///< the paper's SO_ij; never contains `object` or `gone`
   std::shared_ptr<const ActionPath> path;  ///< null for the abstract oracle
   MotionStats stats;
-  std::string reason;                 ///< why Unreachable (e.g. "no reachable grasp")
+  std::string reason;  ///< why Unreachable (e.g. "no reachable grasp")
   /// true: the answer is exact (Unreachable: no path exists, e.g. no reachable grasp; Found: no
   /// smaller blocking set exists). false: only the best found within the planner's budget. The
   /// task planner's "no solution" is proven only when every answer it used is.
@@ -67,6 +67,19 @@ class MotionPlanner {
   /// Per-scene preprocessing for `arm` now rather than in the first queries (benchmarks time
   /// it apart); the answers are the same either way. Default: nothing to do.
   virtual void prepare(ArmId /*arm*/) {}
+  /// Grows what the planner searches (mcr: its roadmaps) by one step of its budget, so that
+  /// later answers are at least as good: a blocking set found before is still found, or a
+  /// smaller one. The task planner calls it before it answers "no solution" on answers that are
+  /// not proven. Returns false when the budget is spent (nothing changed). Default: no budget.
+  virtual bool expand() { return false; }
+  /// What the budget is and how much of it is spent, for "not proven" reasons (e.g. "mcr
+  /// roadmaps of 2400/2400 vertices per arm (--budget 2400)"); empty: no budget.
+  virtual std::string budgetNote() const { return ""; }
+  /// true: the answers come from geometry, so with objects gone another path may need less
+  /// than the answer with nothing gone minus them (the task planner's re-query closure asks
+  /// again). false: the blocking set with objects gone is always the one with nothing gone
+  /// minus them (an abstract problem's sets).
+  virtual bool geometric() const { return true; }
   /// Number of removable objects and their names (for graphs and messages).
   virtual int numObjects() const = 0;
   virtual std::string objectName(ObjectId object) const = 0;

@@ -41,6 +41,10 @@ struct PlannerSettings {
   /// Roadmap vertices each grasp's pre-grasp and lift configurations connect to (plus home,
   /// resp. drop, always).
   int k_grasp_neighbors = 5;
+  /// mcr's budget (`--budget`, robot-file key `roadmap_budget`): vertices per arm its roadmap
+  /// may grow to before the task planner answers "no solution" (MotionPlanner::expand doubles
+  /// the roadmap, up to this). A value below roadmap_size means roadmap_size: no growth.
+  int roadmap_budget = 4800;
   int densify_samples = 300;  ///< samples added when a query fails to connect
   int max_densify_rounds = 2;
   /// Samples are drawn from the joint limits intersected with home +- this (rad); the grasp

@@ -110,6 +110,9 @@ struct RobotModel {
   /// planner's default). The planar dual arm, whose whole workspace is the objects' plane,
   /// needs more than the UR5s above their table.
   int roadmap_size = 0;
+  /// mcr's budget for this cell (optional key `roadmap_budget`, vertices per arm; 0: the
+  /// planner's default); `duet plan --budget` overrides it.
+  int roadmap_budget = 0;
 
   /// Index of the arm named `name`, or -1.
   int armIndex(const std::string& name) const;

@@ -39,6 +39,8 @@ class AbstractOracle : public planning::MotionPlanner {
   int numObjects() const override { return static_cast<int>(problem_.objects.size()); }
   std::string objectName(ObjectId object) const override;
   std::string name() const override { return "abstract"; }
+  /// Its sets with objects gone are its sets minus those objects: nothing to ask again.
+  bool geometric() const override { return false; }
   const AbstractProblem& problem() const { return problem_; }
 
  private:

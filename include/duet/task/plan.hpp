@@ -78,6 +78,9 @@ struct Plan {
   /// asked for or after the backtracking's budget ran out), "closure" (the removal closure,
   /// when the exact search's budget ran out too). See planTasks.
   std::string search{};
+  /// How often the motion planner's budget was drawn on (MotionPlanner::expand) before this
+  /// answer: 0 when the first search answered.
+  int expansions = 0;
 
   int removals() const;
 };

@@ -19,7 +19,7 @@ struct ArcAnswer {
   ObjectSet blocking_set;  ///< SO(arm, object) when reachable
   std::string reason;      ///< why not reachable ("unreachable", "assigned to R1")
   std::shared_ptr<const planning::ActionPath> path;  ///< null for the abstract oracle
-  bool proven = true;      ///< the answer is exact (MotionResult::proven)
+  bool proven = true;                                ///< the answer is exact (MotionResult::proven)
 };
 
 /// The manipulation task graph G of the paper (IV-A), an AND/OR graph over objects.
