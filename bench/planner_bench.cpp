@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   int k_grasp = base.k_grasp_neighbors;
   bool shortcut = true;
   std::uint64_t seed0 = 1;
-  std::vector<std::string> planners{"mcr", "rrtconnect"};
+  std::vector<std::string> planners = planning::plannerNames();
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--scenes") scenes = std::atoi(value.c_str());

@@ -12,6 +12,7 @@
 #include "duet/core/error.hpp"
 #include "duet/io/paths.hpp"
 #include "duet/io/scene_generator.hpp"
+#include "duet/planning/planner_factory.hpp"
 #include "duet/io/scene_io.hpp"
 #include "output.hpp"
 #include "pipeline.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 struct BenchOptions {
   std::vector<std::string> scenes;
-  std::vector<std::string> planners{"mcr", "rrtconnect"};
+  std::vector<std::string> planners = planning::plannerNames();
   int seeds = 5;
   std::vector<int> generated;  ///< object counts of generated scenes
   int per_size = 3;            ///< generated scenes per object count
@@ -232,7 +233,7 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenes", options->scenes, "scene files (default: the shipped experiments)");
   cmd->add_option("--planners", options->planners, "planners to compare")
       ->delimiter(',')
-      ->check(CLI::IsMember({"mcr", "rrtconnect"}));
+      ->check(CLI::IsMember(planning::plannerNames()));
   cmd->add_option("--seeds", options->seeds, "seeds per scene and planner");
   cmd->add_option("--generated", options->generated,
                   "object counts of generated scenes, e.g. 5,10,20")

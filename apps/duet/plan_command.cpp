@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "duet/core/error.hpp"
 #include "duet/io/problem_io.hpp"
+#include "duet/planning/planner_factory.hpp"
 #include "duet/planning/planner_settings.hpp"
 #include "duet/task/abstract_oracle.hpp"
 #include "duet/task/task_planner.hpp"
@@ -79,7 +80,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
       "Plan a geometric scene or an abstract problem (exit 0 solved, 1 no solution, 2 bad input)");
   cmd->add_option("file", options->file, "scene or abstract problem (YAML)")->required();
   cmd->add_option("--planner", options->planner, "motion planner")
-      ->check(CLI::IsMember({"mcr", "rrtconnect"}));
+      ->check(CLI::IsMember(planning::plannerNames()));
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
   cmd->add_option("--budget", options->budget,

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -13,13 +14,36 @@
 
 namespace duet::planning {
 
-PlannerKind parsePlannerKind(const std::string& name) {
-  if (name == "mcr") return PlannerKind::Mcr;
-  if (name == "rrtconnect") return PlannerKind::RrtConnect;
-  throw Error("--planner: expected 'mcr' or 'rrtconnect', got '" + name + "'");
+namespace {
+
+/// The planners, by name: the one list the CLI, the benchmarks and messages read.
+constexpr std::array<std::pair<const char*, PlannerKind>, 2> kPlanners{{
+    {"mcr", PlannerKind::Mcr},
+    {"rrtconnect", PlannerKind::RrtConnect},
+}};
+
+}  // namespace
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : kPlanners) names.emplace_back(name);
+  return names;
 }
 
-std::string toString(PlannerKind kind) { return kind == PlannerKind::Mcr ? "mcr" : "rrtconnect"; }
+PlannerKind parsePlannerKind(const std::string& name) {
+  std::string expected;
+  for (const auto& [n, kind] : kPlanners) {
+    if (name == n) return kind;
+    expected += (expected.empty() ? "'" : " or '") + std::string(n) + "'";
+  }
+  throw Error("--planner: expected " + expected + ", got '" + name + "'");
+}
+
+std::string toString(PlannerKind kind) {
+  for (const auto& [name, k] : kPlanners)
+    if (k == kind) return name;
+  return "unknown";
+}
 
 namespace {
 

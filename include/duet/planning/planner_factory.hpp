@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "duet/collision/collision_world.hpp"
 #include "duet/planning/motion_planner.hpp"
@@ -10,6 +11,8 @@
 
 namespace duet::planning {
 
+/// The planners' names, in the order `--help` lists them ("mcr" first: the default).
+std::vector<std::string> plannerNames();
 /// "mcr" / "rrtconnect" -> PlannerKind. @throws duet::Error naming the value otherwise.
 PlannerKind parsePlannerKind(const std::string& name);
 std::string toString(PlannerKind kind);
