@@ -85,7 +85,7 @@ void checkStates(benchmark::State& state, const std::vector<JointVector>& qs) {
   collision::CollisionWorld world(dualUr5(), clutter(), settings);
   std::size_t i = 0, hits = 0, fixed = 0;
   for (auto _ : state) {
-    const collision::CheckResult r = world.checkState(0, qs[i]);
+    const collision::CheckResult r = world.checkState({0, qs[i]});
     hits += r.hits.count();
     fixed += r.fixed_collision;
     benchmark::DoNotOptimize(r);
@@ -112,7 +112,7 @@ void BM_CheckStateCarrying(benchmark::State& state) {
   const collision::Attachment att{0, Pose::Identity()};
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(world.checkState(0, qs[i], &att));
+    benchmark::DoNotOptimize(world.checkState({0, qs[i], &att}));
     if (++i == qs.size()) i = 0;
   }
   state.counters["checks/s"] =
@@ -126,7 +126,7 @@ void BM_ArmsCollide(benchmark::State& state) {
   const auto& qs = randomConfigurations();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(world.armsCollide(qs[i], nullptr, qs[(i + 1) % qs.size()], nullptr));
+    benchmark::DoNotOptimize(world.armsCollide({qs[i], nullptr, qs[(i + 1) % qs.size()], nullptr}));
     if (++i == qs.size()) i = 0;
   }
 }

@@ -141,7 +141,6 @@ inline double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vec
   return segmentClosestPoints(p1, q1, p2, q2, c1, c2);
 }
 
-
 /// Distance from the shape frame's origin to the farthest point of `shape`.
 inline double shapeExtent(const Shape& shape) noexcept {
   switch (shape.type) {
@@ -204,9 +203,11 @@ inline double support(const Shape& shape, const Pose& pose, const Eigen::Vector3
   const Eigen::Vector3d& d = shape.dims;
   switch (shape.type) {
     case ShapeType::Box:
-      return c + 0.5 * (std::abs(l.x()) * d.x() + std::abs(l.y()) * d.y() + std::abs(l.z()) * d.z());
+      return c +
+             0.5 * (std::abs(l.x()) * d.x() + std::abs(l.y()) * d.y() + std::abs(l.z()) * d.z());
     case ShapeType::Cylinder:
-      return c + 0.5 * d.y() * std::abs(l.z()) + d.x() * std::sqrt(std::max(0.0, 1.0 - l.z() * l.z()));
+      return c + 0.5 * d.y() * std::abs(l.z()) +
+             d.x() * std::sqrt(std::max(0.0, 1.0 - l.z() * l.z()));
     case ShapeType::Capsule:
       return c + 0.5 * d.y() * std::abs(l.z()) + d.x();
     case ShapeType::Sphere:

@@ -213,9 +213,9 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
       // Of the 2 pi-equivalent values of each joint, the one nearest home (planners start there).
       const JointVector q =
           model.home.size() == model.dof() ? nearestTo(model, ik, model.home) : ik;
-      const collision::CheckResult open = world.checkState(arm, q);
+      const collision::CheckResult open = world.checkState({arm, q});
       if (open.fixed_collision) {
-        const std::string hit = world.describeFixedCollision(arm, q);
+        const std::string hit = world.describeFixedCollision({arm, q});
         fail(hit.find("table") != std::string::npos ? kTable : kFixed, hit);
         continue;
       }
@@ -231,7 +231,7 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
         continue;
       }
       const collision::CheckResult approach =
-          world.checkMotion(arm, *pre, q, settings.motion_resolution);
+          world.checkMotion({arm, *pre, q}, settings.motion_resolution);
       if (approach.fixed_collision) {
         fail(kPregrasp, "the approach pregrasp->grasp has a fixed collision");
         continue;
@@ -247,7 +247,7 @@ std::vector<GraspCandidate> candidates(collision::CollisionWorld& world, ArmId a
         fail(kLift, why);
         continue;
       }
-      if (world.checkMotion(arm, q, *lift, settings.motion_resolution, &lifted).fixed_collision) {
+      if (world.checkMotion({arm, q, *lift, &lifted}, settings.motion_resolution).fixed_collision) {
         fail(kLift, "the lift has a fixed collision");
         continue;
       }

@@ -67,11 +67,11 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
     for (std::size_t j = points.size() - 1; j >= i + 2; --j) {
       ObjectSet hits;
       if (certify_checks) {
-        if (!certifiedShortcut(world, arm, points[i], points[j], attached, allowed, keep,
+        if (!certifiedShortcut(world, {arm, points[i], points[j], attached}, allowed, keep,
                                resolution, *certify_checks, hits))
           continue;
       } else {
-        const auto r = world.checkMotion(arm, points[i], points[j], resolution, attached, true);
+        const auto r = world.checkMotion({arm, points[i], points[j], attached}, resolution);
         hits = r.hits & keep;
         if (r.fixed_collision || !isSubset(hits, allowed)) continue;
       }
@@ -85,24 +85,24 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
   }
 }
 
-bool certifiedShortcut(PlanningWorld& world, ArmId arm, const JointVector& a, const JointVector& b,
-                       const collision::Attachment* attached, const ObjectSet& allowed,
-                       const ObjectSet& keep, double resolution, std::uint64_t& certify_checks,
-                       ObjectSet& label) {
-  const auto r = world.checkMotion(arm, a, b, resolution, attached, true);
+bool certifiedShortcut(PlanningWorld& world, const collision::MotionCheck& motion,
+                       const ObjectSet& allowed, const ObjectSet& keep, double resolution,
+                       std::uint64_t& certify_checks, ObjectSet& label) {
+  const auto r =
+      world.checkMotion({motion.arm, motion.from, motion.to, motion.attached}, resolution);
   if (r.fixed_collision || !isSubset(r.hits & keep, allowed)) return false;
-  const auto c = certify(world, arm, a, b, attached, certify_checks, ~keep);
+  const auto c = certify(world, {motion.arm, motion.from, motion.to, motion.attached, true, ~keep},
+                         certify_checks);
   if (c.fixed_collision || !isSubset(c.hits & keep, allowed)) return false;
   label = c.hits & keep;
   return true;
 }
 
-collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
-                               const JointVector& b, const collision::Attachment* attached,
-                               std::uint64_t& checks, const ObjectSet& ignore) {
-  const std::uint64_t c0 = world.collisionChecks(arm);
-  auto r = world.certifyMotion(arm, a, b, attached, true, ignore);
-  checks += world.collisionChecks(arm) - c0;
+collision::CheckResult certify(PlanningWorld& world, const collision::MotionCheck& motion,
+                               std::uint64_t& checks) {
+  const std::uint64_t c0 = world.collisionChecks(motion.arm);
+  auto r = world.certifyMotion(motion);
+  checks += world.collisionChecks(motion.arm) - c0;
   return r;
 }
 

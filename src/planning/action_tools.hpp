@@ -44,20 +44,18 @@ void shortcut(PlanningWorld& world, ArmId arm, std::vector<JointVector>& points,
               const ObjectSet& allowed, const ObjectSet& keep, double resolution,
               std::uint64_t* certify_checks = nullptr);
 
-/// The straight shortcut a -> b (carrying `attached` or not) when it has no fixed collision and
-/// hits (within `keep`) only objects of `allowed`, both at `resolution` and by
-/// PlanningWorld::certifyMotion: then `label` receives its certified hits within keep. The
+/// The straight shortcut `motion` (its stop_on_fixed and ignore are not used) when it has no
+/// fixed collision and hits (within `keep`) only objects of `allowed`, both at `resolution` and
+/// by PlanningWorld::certifyMotion: then `label` receives its certified hits within keep. The
 /// checks certification costs are added to `certify_checks`.
-bool certifiedShortcut(PlanningWorld& world, ArmId arm, const JointVector& a, const JointVector& b,
-                       const collision::Attachment* attached, const ObjectSet& allowed,
-                       const ObjectSet& keep, double resolution, std::uint64_t& certify_checks,
-                       ObjectSet& label);
+bool certifiedShortcut(PlanningWorld& world, const collision::MotionCheck& motion,
+                       const ObjectSet& allowed, const ObjectSet& keep, double resolution,
+                       std::uint64_t& certify_checks, ObjectSet& label);
 
-/// Certifies one segment (PlanningWorld::certifyMotion, stopping at a fixed collision, objects
-/// in `ignore` not reported) and adds the checks it costs to `checks`.
-collision::CheckResult certify(PlanningWorld& world, ArmId arm, const JointVector& a,
-                               const JointVector& b, const collision::Attachment* attached,
-                               std::uint64_t& checks, const ObjectSet& ignore = {});
+/// Certifies one segment (PlanningWorld::certifyMotion) and adds the checks it costs to
+/// `checks`.
+collision::CheckResult certify(PlanningWorld& world, const collision::MotionCheck& motion,
+                               std::uint64_t& checks);
 
 /// Started with a query: finishing a result fills its time and collision-check statistics.
 class QueryMeter {

@@ -176,7 +176,7 @@ struct McrPlanner::Impl {
     int added = 0;
     for (long attempt = 0; attempt < max_attempts && added < count; ++attempt) {
       for (int j = 0; j < dof; ++j) q[j] = rm.lo[j] + (rm.hi[j] - rm.lo[j]) * uniform01(rm.rng);
-      const auto r = world.checkState(arm, q, nullptr);
+      const auto r = world.checkState({arm, q});
       if (r.fixed_collision) continue;
       addVertex(rm, q, r.hits);
       ++added;
@@ -225,9 +225,9 @@ struct McrPlanner::Impl {
   }
 
   void evaluateRoadmapEdge(ArmId arm, Roadmap& rm, Edge& e) {
-    const auto r = world.checkMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
-                                     rm.q[static_cast<std::size_t>(e.v)],
-                                     settings.roadmap_resolution, nullptr, true);
+    const auto r = world.checkMotion(
+        {arm, rm.q[static_cast<std::size_t>(e.u)], rm.q[static_cast<std::size_t>(e.v)]},
+        settings.roadmap_resolution);
     e.state = r.fixed_collision ? kInvalid : kValid;
     e.label = r.hits;
     rm.invalidations += e.state == kInvalid;
@@ -248,8 +248,8 @@ struct McrPlanner::Impl {
       rm.lo[j] = std::max(rm.lo[j], home[j] - settings.sample_half_range);
       rm.hi[j] = std::min(rm.hi[j], home[j] + settings.sample_half_range);
     }
-    addVertex(rm, home, world.checkState(arm, home, nullptr).hits);
-    addVertex(rm, drop, world.checkState(arm, drop, nullptr).hits);
+    addVertex(rm, home, world.checkState({arm, home}).hits);
+    addVertex(rm, drop, world.checkState({arm, drop}).hits);
     sampleVertices(arm, rm, settings.roadmap_size);
     connectVertices(rm, 0);
     if (settings.eager_edges)
@@ -296,8 +296,8 @@ struct McrPlanner::Impl {
         if (k == classes.size()) classes.push_back(t);
         cc.carry_class = static_cast<int>(k);
         const auto& g = cc.cand.grasp;
-        cc.pregrasp_hits = world.checkState(arm, g.pregrasp, nullptr).hits;
-        cc.lift_hits = world.checkState(arm, g.lift, &cc.cand.attachment).hits;
+        cc.pregrasp_hits = world.checkState({arm, g.pregrasp}).hits;
+        cc.lift_hits = world.checkState({arm, g.lift, &cc.cand.attachment}).hits;
         cc.approach_len = detail::distance(g.pregrasp, g.grasp);
         cc.lift_len = detail::distance(g.grasp, g.lift);
         oc.cands.push_back(std::move(cc));
@@ -470,22 +470,21 @@ struct McrPlanner::Impl {
       switch (type) {
         case kPreConn: {
           Conn& conn = cc.pre_conns[static_cast<std::size_t>(i)];
-          return apply(w.checkMotion(arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp, near,
-                                     nullptr, true),
+          return apply(w.checkMotion({arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp}, near),
                        conn.state, conn.label) &&
                  !touchesOwn(label);
         }
         case kApproach:
-          return apply(w.checkMotion(arm, g.pregrasp, g.grasp, near, nullptr, true),
+          return apply(w.checkMotion({arm, g.pregrasp, g.grasp}, near),
                        cc.approach_state, cc.approach_label) &&
                  !touchesOwn(label);
         case kLiftEdge:
-          return apply(w.checkMotion(arm, g.grasp, g.lift, near, &cc.cand.lifting, true),
+          return apply(w.checkMotion({arm, g.grasp, g.lift, &cc.cand.lifting}, near),
                        cc.lift_state, cc.lift_label);
         case kLiftConn: {
           Conn& conn = cc.lift_conns[static_cast<std::size_t>(i)];
           return apply(
-              w.checkMotion(arm, g.lift, rm.q[static_cast<std::size_t>(conn.v)], near, att, true),
+              w.checkMotion({arm, g.lift, rm.q[static_cast<std::size_t>(conn.v)], att}, near),
               conn.state, conn.label);
         }
         case kCarry: {
@@ -499,8 +498,9 @@ struct McrPlanner::Impl {
             return false;
           }
           collision::CheckResult r =
-              w.checkCarriedMotion(arm, rm.q[static_cast<std::size_t>(e.u)],
-                                   rm.q[static_cast<std::size_t>(e.v)], res, *att, true);
+              w.checkCarriedMotion(
+              {arm, rm.q[static_cast<std::size_t>(e.u)], rm.q[static_cast<std::size_t>(e.v)], att},
+              res);
           r.hits |= e.label;
           return apply(r, slot.state, slot.label);
         }
@@ -883,8 +883,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
       if (!*ref.certified) {
         // Roadmap edges serve every object and the motions to the grasp look at this one; a
         // carried object is never reported.
-        const auto r = detail::certify(world, q.arm, pts[i], pts[i + 1], ref.attached, cert_checks,
-                                       ObjectSet{});
+        const auto r = detail::certify(world, {q.arm, pts[i], pts[i + 1], ref.attached}, cert_checks);
         *ref.certified = true;
         *ref.label = r.hits;
         *ref.state = r.fixed_collision ? kInvalid : kValid;
@@ -909,7 +908,7 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
         bool cut = false;
         if (settings.shortcut)
           for (std::size_t j = b; j >= i + 2 && !cut; --j)
-            if ((cut = detail::certifiedShortcut(world, q.arm, pts[i], pts[j], att, sr.cover, mask,
+            if ((cut = detail::certifiedShortcut(world, {q.arm, pts[i], pts[j], att}, sr.cover, mask,
                                                  settings.roadmap_resolution, cert_checks, label)))
               next = j;
         if (!cut && !keepSegment(i, label, mask)) {

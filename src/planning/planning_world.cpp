@@ -38,25 +38,19 @@ class CollisionPlanningWorld final : public PlanningWorld {
     if (it != known_.end()) return it->second;
     return grasp::graspCandidates(world_, arm, object, settings_);
   }
-  collision::CheckResult checkState(ArmId arm, const JointVector& q,
-                                    const collision::Attachment* attached) override {
-    return world_.checkState(arm, q, attached);
+  collision::CheckResult checkState(const collision::StateCheck& check) override {
+    return world_.checkState(check);
   }
-  collision::CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                     double resolution, const collision::Attachment* attached,
-                                     bool stop_on_fixed) override {
-    return world_.checkMotion(arm, a, b, resolution, attached, stop_on_fixed);
+  collision::CheckResult checkMotion(const collision::MotionCheck& check,
+                                     double resolution) override {
+    return world_.checkMotion(check, resolution);
   }
-  collision::CheckResult checkCarriedMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                            double resolution,
-                                            const collision::Attachment& attached,
-                                            bool stop_on_fixed) override {
-    return world_.checkCarriedMotion(arm, a, b, resolution, attached, stop_on_fixed);
+  collision::CheckResult checkCarriedMotion(const collision::MotionCheck& check,
+                                            double resolution) override {
+    return world_.checkCarriedMotion(check, resolution);
   }
-  collision::CheckResult certifyMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                       const collision::Attachment* attached, bool stop_on_fixed,
-                                       const ObjectSet& ignore) override {
-    return world_.certifyMotion(arm, a, b, attached, stop_on_fixed, ignore);
+  collision::CheckResult certifyMotion(const collision::MotionCheck& check) override {
+    return world_.certifyMotion(check);
   }
   bool symmetricAboutZ(ObjectId object) const override {
     return world_.scene().objects.at(static_cast<std::size_t>(object)).shape.type ==
@@ -64,7 +58,7 @@ class CollisionPlanningWorld final : public PlanningWorld {
   }
   std::uint64_t collisionChecks() const override { return world_.collisionChecks(); }
   std::uint64_t collisionChecks(ArmId arm) const override { return world_.collisionChecks(arm); }
-  bool concurrentArms() const override { return true; }  // CollisionWorld's per-arm state
+  bool concurrentArms() const override { return true; }  // the world's context per arm
 
  private:
   const robot::ArmModel& armModel(ArmId arm) const {

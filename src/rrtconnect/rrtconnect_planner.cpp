@@ -107,7 +107,7 @@ class StateChecker final : public ob::StateValidityChecker {
   StateChecker(const ob::SpaceInformationPtr& si, const Validity& v)
       : ob::StateValidityChecker(si), v_(v) {}
   bool isValid(const ob::State* state) const override {
-    return v_.ok(v_.world->checkState(v_.arm, toJoints(state, v_.dof), v_.attached));
+    return v_.ok(v_.world->checkState({v_.arm, toJoints(state, v_.dof), v_.attached}));
   }
 
  private:
@@ -119,8 +119,8 @@ class MotionChecker final : public ob::MotionValidator {
   MotionChecker(const ob::SpaceInformationPtr& si, const Validity& v)
       : ob::MotionValidator(si), v_(v) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = v_.ok(v_.world->checkMotion(v_.arm, toJoints(s1, v_.dof), toJoints(s2, v_.dof),
-                                                v_.resolution, v_.attached, true));
+    const bool ok = v_.ok(v_.world->checkMotion(
+        {v_.arm, toJoints(s1, v_.dof), toJoints(s2, v_.dof), v_.attached}, v_.resolution));
     (ok ? valid_ : invalid_)++;
     return ok;
   }
@@ -131,7 +131,7 @@ class MotionChecker final : public ob::MotionValidator {
     const int steps = std::max(1, static_cast<int>(std::ceil(span / v_.resolution)));
     for (int i = 1; i <= steps; ++i) {
       const double t = static_cast<double>(i) / steps;
-      if (!v_.ok(v_.world->checkState(v_.arm, a + (b - a) * t, v_.attached))) {
+      if (!v_.ok(v_.world->checkState({v_.arm, a + (b - a) * t, v_.attached}))) {
         last_valid.second = static_cast<double>(i - 1) / steps;
         if (last_valid.first)
           si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
@@ -181,7 +181,7 @@ struct RrtConnectPlanner::Impl {
                                               MotionStats& stats) {
     // An invalid start or goal would make RRT-Connect wait for a valid goal sample (OMPL sleeps
     // between attempts): answer at once.
-    if (!v.ok(world.checkState(arm, a, v.attached)) || !v.ok(world.checkState(arm, b, v.attached)))
+    if (!v.ok(world.checkState({arm, a, v.attached})) || !v.ok(world.checkState({arm, b, v.attached})))
       return std::nullopt;
     const int dof = world.dof(arm);
     auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
@@ -251,7 +251,7 @@ struct RrtConnectPlanner::Impl {
     s.points = std::move(*pts);
     for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
       const auto r =
-          world.checkMotion(arm, s.points[i], s.points[i + 1], settings.resolution, att, true);
+          world.checkMotion({arm, s.points[i], s.points[i + 1], att}, settings.resolution);
       if (r.fixed_collision || (r.hits & forbidden).any())
         return std::nullopt;  // cannot happen: motions were validated
       s.labels.push_back(r.hits & keep);
@@ -310,9 +310,9 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
     const auto& c = cands[ci];
     const auto& g = c.grasp;
     const auto approach =
-        world.checkMotion(q.arm, g.pregrasp, g.grasp, settings.resolution, nullptr, true);
+        world.checkMotion({q.arm, g.pregrasp, g.grasp}, settings.resolution);
     const auto lifting =
-        world.checkMotion(q.arm, g.grasp, g.lift, settings.resolution, &c.lifting, true);
+        world.checkMotion({q.arm, g.grasp, g.lift, &c.lifting}, settings.resolution);
     if (approach.fixed_collision || (approach.hits & own).any() || lifting.fixed_collision)
       continue;
     // A path that fails certification is planned once more with other seeds.
@@ -372,8 +372,10 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
         const collision::Attachment* att = !path->carriedOn(i)      ? nullptr
                                            : i == path->grasp_index ? &c.lifting
                                                                     : &c.attachment;
-        const auto r = detail::certify(world, q.arm, path->waypoints[i], path->waypoints[i + 1],
-                                       att, cert_checks, before ? ~keep_before : ~keep);
+        const auto r = detail::certify(world,
+                                       {q.arm, path->waypoints[i], path->waypoints[i + 1], att,
+                                        true, before ? ~keep_before : ~keep},
+                                       cert_checks);
         if (r.fixed_collision || (before && (r.hits & own).any())) {
           fixed = true;
           back_fixed = i >= back_from;

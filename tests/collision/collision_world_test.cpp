@@ -67,15 +67,15 @@ TEST_P(BothPhases, CapsuleJustTouchingVsJustMissingCylinder) {
       scene::Scene scene;
       scene.objects = {cylinder("O1", c.x(), c.y(), c.z(), 0.03, 0.2)};
       CollisionWorld world(robot, scene, settings());
-      const CheckResult r = world.checkState(0, q1(0.0));
+      const CheckResult r = world.checkState({0, q1(0.0)});
       EXPECT_FALSE(r.fixed_collision);
       EXPECT_EQ(r.hits.test(0), delta < 0) << "case " << k << " delta " << delta;
       // Rotated by the joint: the same contact a quarter turn around.
       scene::Scene turned = scene;
       turned.objects[0].pose = rotZ(M_PI / 2) * scene.objects[0].pose;
       CollisionWorld world2(robot, turned, settings());
-      EXPECT_EQ(world2.checkState(0, q1(M_PI / 2)).hits.test(0), delta < 0);
-      EXPECT_FALSE(world2.checkState(0, q1(0.0)).hits.test(0));
+      EXPECT_EQ(world2.checkState({0, q1(M_PI / 2)}).hits.test(0), delta < 0);
+      EXPECT_FALSE(world2.checkState({0, q1(0.0)}).hits.test(0));
     }
   }
 }
@@ -91,12 +91,12 @@ TEST_P(BothPhases, ReportsExactlyTheObjectsHit) {
       cylinder("O4", 0.3, 0, 0.75, 0.03, 0.2),    cylinder("O5", 0.45, -0.075, 0.5, 0.03, 0.2),
       cylinder("O6", -0.1, 0, 0.5, 0.03, 0.2),    cylinder("O7", 0.3, 0, 0.3, 0.03, 0.2)};
   CollisionWorld world(robot, scene, settings());
-  const CheckResult r = world.checkState(0, q1(0.0));
+  const CheckResult r = world.checkState({0, q1(0.0)});
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{2, 5}));
-  const CheckResult back = world.checkState(0, q1(M_PI));
+  const CheckResult back = world.checkState({0, q1(M_PI)});
   EXPECT_EQ(members(back.hits), (std::vector<ObjectId>{6}));
-  EXPECT_TRUE(world.checkState(0, q1(M_PI / 2)).hits.none());
+  EXPECT_TRUE(world.checkState({0, q1(M_PI / 2)}).hits.none());
 }
 
 TEST_P(BothPhases, FixedObstaclesTableAndSelf) {
@@ -106,11 +106,11 @@ TEST_P(BothPhases, FixedObstaclesTableAndSelf) {
   {
     const robot::RobotModel robot = oneJointCell();
     CollisionWorld world(robot, scene, settings());
-    const CheckResult r = world.checkState(0, q1(0.0));
+    const CheckResult r = world.checkState({0, q1(0.0)});
     EXPECT_TRUE(r.fixed_collision);
     EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{0}));  // removables still all reported
-    EXPECT_EQ(world.describeFixedCollision(0, q1(0.0)), "'R1_link1/0' vs fixed object 'post'");
-    EXPECT_FALSE(world.checkState(0, q1(M_PI)).fixed_collision);
+    EXPECT_EQ(world.describeFixedCollision({0, q1(0.0)}), "'R1_link1/0' vs fixed object 'post'");
+    EXPECT_FALSE(world.checkState({0, q1(M_PI)}).fixed_collision);
   }
   // The capsule's lowest point is 0.05 below the base: the table top (z = 0) is hit when the
   // base is at z = 0.0499, not at 0.0501.
@@ -118,9 +118,9 @@ TEST_P(BothPhases, FixedObstaclesTableAndSelf) {
     const robot::RobotModel robot =
         cell(oneJointArm("R1", translation(0, 0, z)), oneJointArm("R2", translation(0, 2, 0.5)));
     CollisionWorld world(robot, scene::Scene{}, settings());
-    EXPECT_EQ(world.checkState(0, q1(0)).fixed_collision, z < 0.05);
+    EXPECT_EQ(world.checkState({0, q1(0)}).fixed_collision, z < 0.05);
     if (z < 0.05) {
-      EXPECT_EQ(world.describeFixedCollision(0, q1(0)), "'R1_link1/0' vs table");
+      EXPECT_EQ(world.describeFixedCollision({0, q1(0)}), "'R1_link1/0' vs table");
     }
   }
   // Folded back (q2 = pi) the palm lies on the upper arm: a self collision (the forearm/upper
@@ -128,9 +128,9 @@ TEST_P(BothPhases, FixedObstaclesTableAndSelf) {
   const robot::RobotModel two =
       cell(twoJointArm("R1", translation(0, 0, 0.3)), twoJointArm("R2", translation(0, 2, 0.3)));
   CollisionWorld world(two, scene::Scene{}, settings());
-  EXPECT_TRUE(world.checkState(0, q2(0.0, M_PI)).fixed_collision);
-  EXPECT_EQ(world.describeFixedCollision(0, q2(0.0, M_PI)), "self 'R1_upper/0' vs 'R1_palm/0'");
-  EXPECT_FALSE(world.checkState(0, q2(0.0, M_PI / 2)).fixed_collision);
+  EXPECT_TRUE(world.checkState({0, q2(0.0, M_PI)}).fixed_collision);
+  EXPECT_EQ(world.describeFixedCollision({0, q2(0.0, M_PI)}), "self 'R1_upper/0' vs 'R1_palm/0'");
+  EXPECT_FALSE(world.checkState({0, q2(0.0, M_PI / 2)}).fixed_collision);
 }
 
 // Two-joint arm at z = 0.05, stretched out (q = 0): the TCP is at (0.76, 0, 0.05); object 0
@@ -144,33 +144,33 @@ TEST_P(BothPhases, AttachedObject) {
   scene.fixed = {cylinder("post", 0.4, -0.48, 0.1, 0.03, 0.2)};
   CollisionWorld world(robot, scene, settings());
   const JointVector straight = q2(0, 0);
-  EXPECT_EQ(members(world.checkState(0, straight).hits), (std::vector<ObjectId>{0}));
+  EXPECT_EQ(members(world.checkState({0, straight}).hits), (std::vector<ObjectId>{0}));
 
   Attachment att{0, Pose::Identity(), true};
   scene::Scene alone;
   alone.objects = {scene.objects[0]};
   CollisionWorld lone(robot, alone, settings());
   // Lifted from where it stands: touching the table is tolerated, so is 1 mm into it; 3 mm is not.
-  CheckResult r = lone.checkState(0, straight, &att);
+  CheckResult r = lone.checkState({0, straight, &att});
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_TRUE(r.hits.none());  // never the attached object itself
   att.tcp_T_object = translation(0, 0, -0.001);
-  EXPECT_FALSE(lone.checkState(0, straight, &att).fixed_collision);
+  EXPECT_FALSE(lone.checkState({0, straight, &att}).fixed_collision);
   att.tcp_T_object = translation(0, 0, -0.003);
-  EXPECT_TRUE(lone.checkState(0, straight, &att).fixed_collision);
-  EXPECT_EQ(lone.describeFixedCollision(0, straight, &att), "carried object vs table");
+  EXPECT_TRUE(lone.checkState({0, straight, &att}).fixed_collision);
+  EXPECT_EQ(lone.describeFixedCollision({0, straight, &att}), "carried object vs table");
   // Carried elsewhere, it meets the padded table at its true size: standing on it is contact,
   // 3 mm above it (beyond the 2.5 mm padding) is not.
   att.lifting = false;
   att.tcp_T_object = Pose::Identity();
-  EXPECT_TRUE(lone.checkState(0, straight, &att).fixed_collision);
+  EXPECT_TRUE(lone.checkState({0, straight, &att}).fixed_collision);
   att.tcp_T_object = translation(0, 0, 0.003);
-  EXPECT_FALSE(lone.checkState(0, straight, &att).fixed_collision);
+  EXPECT_FALSE(lone.checkState({0, straight, &att}).fixed_collision);
 
   // The carried object overlaps O1 (axes 0.05 apart); the arm alone does not reach it.
   att.tcp_T_object = Pose::Identity();
   att.lifting = true;
-  r = world.checkState(0, straight, &att);
+  r = world.checkState({0, straight, &att});
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{1}));
 
@@ -179,19 +179,19 @@ TEST_P(BothPhases, AttachedObject) {
   // back only against the forearm, which the last joint moves with the hand: not checked.
   const JointVector bent = q2(0, M_PI / 2);
   att.tcp_T_object = translation(-0.36, 0, 0);
-  EXPECT_TRUE(lone.checkState(0, bent, &att).fixed_collision);
-  EXPECT_EQ(lone.describeFixedCollision(0, bent, &att), "carried object vs 'R1_upper/0'");
+  EXPECT_TRUE(lone.checkState({0, bent, &att}).fixed_collision);
+  EXPECT_EQ(lone.describeFixedCollision({0, bent, &att}), "carried object vs 'R1_upper/0'");
   att.tcp_T_object = translation(-0.15, 0, 0);
-  EXPECT_FALSE(lone.checkState(0, bent, &att).fixed_collision);
+  EXPECT_FALSE(lone.checkState({0, bent, &att}).fixed_collision);
   // Carried onto the fixed post at (0.4, -0.48): q2 = -pi/2 puts the TCP at (0.4, -0.36), the
   // object 0.1 beyond it, 0.02 from the post's axis.
   att.tcp_T_object = translation(0.1, 0, 0);
-  EXPECT_FALSE(world.checkState(0, q2(0, -M_PI / 2)).fixed_collision);
-  EXPECT_TRUE(world.checkState(0, q2(0, -M_PI / 2), &att).fixed_collision);
-  EXPECT_EQ(world.describeFixedCollision(0, q2(0, -M_PI / 2), &att),
+  EXPECT_FALSE(world.checkState({0, q2(0, -M_PI / 2)}).fixed_collision);
+  EXPECT_TRUE(world.checkState({0, q2(0, -M_PI / 2), &att}).fixed_collision);
+  EXPECT_EQ(world.describeFixedCollision({0, q2(0, -M_PI / 2), &att}),
             "carried object vs fixed object 'post'");
   att.object = 5;
-  EXPECT_THROW(lone.checkState(0, straight, &att), Error);
+  EXPECT_THROW(lone.checkState({0, straight, &att}), Error);
 }
 
 // Objects (r 0.02) at 0.3 m from the joint axis, at 30, 60, 90 and 120 degrees. The capsule
@@ -205,36 +205,36 @@ TEST_P(BothPhases, MotionUnionAndResolution) {
                                      0.3 * std::cos(a), 0.3 * std::sin(a), 0.5, 0.02, 0.2));
   }
   CollisionWorld world(robot, scene, settings());
-  CheckResult r = world.checkMotion(0, q1(0), q1(M_PI / 2), 0.01);
+  CheckResult r = world.checkMotion({0, q1(0), q1(M_PI / 2)}, 0.01);
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{0, 1, 2}));
   EXPECT_EQ(world.collisionChecks(), 159u);  // ceil((pi/2)/0.01) = 158 segments, both ends
   // One segment: only the ends are tested (90 degrees hits object 2, 0 degrees nothing).
-  r = world.checkMotion(0, q1(0), q1(M_PI / 2), M_PI / 2);
+  r = world.checkMotion({0, q1(0), q1(M_PI / 2)}, M_PI / 2);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{2}));
   EXPECT_EQ(world.collisionChecks(), 161u);
   // Two segments: 45 degrees is 15 degrees from objects 0 and 1: missed.
-  r = world.checkMotion(0, q1(0), q1(M_PI / 2), M_PI / 4);
+  r = world.checkMotion({0, q1(0), q1(M_PI / 2)}, M_PI / 4);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{2}));
   EXPECT_EQ(world.collisionChecks(), 164u);
   // Zero-length motion: one check.
-  r = world.checkMotion(0, q1(M_PI / 2), q1(M_PI / 2), 0.01);
+  r = world.checkMotion({0, q1(M_PI / 2), q1(M_PI / 2)}, 0.01);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{2}));
   EXPECT_EQ(world.collisionChecks(), 165u);
-  EXPECT_THROW(world.checkMotion(0, q1(0), q1(1), 0.0), Error);
+  EXPECT_THROW(world.checkMotion({0, q1(0), q1(1)}, 0.0), Error);
 
   // A fixed post at 45 degrees: first hit at about 31.5 degrees. Stopping there, only object 0
   // (hit from 16.5 degrees) has been met; not stopping, the whole union.
   scene.fixed = {
       cylinder("post", 0.3 * std::cos(M_PI / 4), 0.3 * std::sin(M_PI / 4), 0.5, 0.02, 0.2)};
   CollisionWorld posted(robot, scene, settings());
-  r = posted.checkMotion(0, q1(0), q1(M_PI / 2), 0.01, nullptr, true);
+  r = posted.checkMotion({0, q1(0), q1(M_PI / 2), nullptr, true}, 0.01);
   EXPECT_TRUE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{0}));
   const std::uint64_t stopped = posted.collisionChecks();
   EXPECT_GT(stopped, 50u);
   EXPECT_LT(stopped, 70u);  // 31.5 / (90 / 158) = 55.3: the 56th sample
-  r = posted.checkMotion(0, q1(0), q1(M_PI / 2), 0.01, nullptr, false);
+  r = posted.checkMotion({0, q1(0), q1(M_PI / 2), nullptr, false}, 0.01);
   EXPECT_TRUE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{0, 1, 2}));
   EXPECT_EQ(posted.collisionChecks() - stopped, 159u);
@@ -248,8 +248,8 @@ TEST_P(BothPhases, ArmsCollide) {
         cell(oneJointArm("R1", translation(0, 0, 0.5)),
              oneJointArm("R2", translation(1.1 + e, 0, 0.5) * rotZ(M_PI)));
     CollisionWorld world(robot, scene::Scene{}, settings());
-    EXPECT_EQ(world.armsCollide(q1(0), nullptr, q1(0), nullptr), e < 0);
-    EXPECT_FALSE(world.armsCollide(q1(M_PI / 2), nullptr, q1(0), nullptr));
+    EXPECT_EQ(world.armsCollide({q1(0), nullptr, q1(0), nullptr}), e < 0);
+    EXPECT_FALSE(world.armsCollide({q1(M_PI / 2), nullptr, q1(0), nullptr}));
     EXPECT_EQ(world.collisionChecks(), 2u);
   }
   // Arm 1 from x = 1.3: caps 0.2 apart. Each carries a sphere (r 0.05) 0.1 beyond its TCP:
@@ -266,10 +266,10 @@ TEST_P(BothPhases, ArmsCollide) {
   scene.objects[1].pose = translation(0.6, 0.8, 0.05);
   CollisionWorld world(robot, scene, settings());
   const Attachment a0{0, translation(0.1, 0, 0)}, a1{1, translation(0.1, 0, 0)};
-  EXPECT_FALSE(world.armsCollide(q1(0), nullptr, q1(0), nullptr));
-  EXPECT_FALSE(world.armsCollide(q1(0), &a0, q1(0), nullptr));
-  EXPECT_FALSE(world.armsCollide(q1(0), nullptr, q1(0), &a1));
-  EXPECT_TRUE(world.armsCollide(q1(0), &a0, q1(0), &a1));
+  EXPECT_FALSE(world.armsCollide({q1(0), nullptr, q1(0), nullptr}));
+  EXPECT_FALSE(world.armsCollide({q1(0), &a0, q1(0), nullptr}));
+  EXPECT_FALSE(world.armsCollide({q1(0), nullptr, q1(0), &a1}));
+  EXPECT_TRUE(world.armsCollide({q1(0), &a0, q1(0), &a1}));
 }
 
 INSTANTIATE_TEST_SUITE_P(CollisionWorld, BothPhases, ::testing::Values(true, false),
@@ -280,16 +280,16 @@ TEST(CollisionWorld, CountsChecksPerInstance) {
   scene::Scene scene;
   CollisionWorld a(robot, scene, testing::exactSettings()),
       b(robot, scene, testing::exactSettings());
-  for (int i = 0; i < 3; ++i) a.checkState(0, q1(0.1 * i));
-  b.checkMotion(1, q1(0), q1(1.0), 0.1);  // 10 segments, 11 configurations
+  for (int i = 0; i < 3; ++i) a.checkState({0, q1(0.1 * i)});
+  b.checkMotion({1, q1(0), q1(1.0)}, 0.1);  // 10 segments, 11 configurations
   EXPECT_EQ(a.collisionChecks(), 3u);
   EXPECT_EQ(b.collisionChecks(), 11u);
-  a.describeFixedCollision(0, q1(0));  // diagnostics are not checks
-  a.armsCollide(q1(0), nullptr, q1(0), nullptr);
+  a.describeFixedCollision({0, q1(0)});  // diagnostics are not checks
+  a.armsCollide({q1(0), nullptr, q1(0), nullptr});
   EXPECT_EQ(a.collisionChecks(), 4u);
   EXPECT_EQ(b.collisionChecks(), 11u);
-  EXPECT_THROW(a.checkState(0, JointVector::Zero(2)), Error);
-  EXPECT_THROW(a.checkState(2, q1(0)), Error);
+  EXPECT_THROW(a.checkState({0, JointVector::Zero(2)}), Error);
+  EXPECT_THROW(a.checkState({2, q1(0)}), Error);
 }
 
 // The bounding-volume shortcuts must not change any answer: random configurations of the
@@ -318,11 +318,12 @@ TEST(CollisionWorld, BroadPhaseAgreesWithFclEverywhere) {
     for (double* v : {&qa[0], &qa[1], &qb[0], &qb[1]}) *v = M_PI * u(rng);
     const Attachment* carried = i % 2 ? &att : nullptr;
     const int arm = i % 3 == 0 ? 1 : 0;
-    const CheckResult f = fast.checkState(arm, qa, carried), s = slow.checkState(arm, qa, carried);
+    const CheckResult f = fast.checkState({arm, qa, carried}),
+                      s = slow.checkState({arm, qa, carried});
     ASSERT_EQ(f.fixed_collision, s.fixed_collision) << i;
     ASSERT_EQ(f.hits, s.hits) << i;
-    const bool c = fast.armsCollide(qa, carried, qb, nullptr);
-    ASSERT_EQ(c, slow.armsCollide(qa, carried, qb, nullptr)) << i;
+    const bool c = fast.armsCollide({qa, carried, qb, nullptr});
+    ASSERT_EQ(c, slow.armsCollide({qa, carried, qb, nullptr})) << i;
     hits += static_cast<int>(f.hits.count());
     fixed += f.fixed_collision;
     touching += c;
@@ -355,19 +356,19 @@ TEST(CollisionWorld, SnapshotsAndReposeGiveTheSameArmsCollide) {
   }
   std::vector<ArmSnapshot> s1, s2;
   for (std::size_t i = 0; i < q1.size(); ++i) {
-    s1.push_back(world.snapshot(0, q1[i], i % 2 ? &held : nullptr));
-    s2.push_back(world.snapshot(1, q2[i], i % 3 ? nullptr : &held));
+    s1.push_back(world.snapshot({0, q1[i], i % 2 ? &held : nullptr}));
+    s2.push_back(world.snapshot({1, q2[i], i % 3 ? nullptr : &held}));
   }
   int touching = 0;
   for (std::size_t i = 0; i < q1.size(); ++i)
     for (std::size_t j = 0; j < q2.size(); ++j) {
       const bool expected =
-          fresh.armsCollide(q1[i], i % 2 ? &held : nullptr, q2[j], j % 3 ? nullptr : &held);
+          fresh.armsCollide({q1[i], i % 2 ? &held : nullptr, q2[j], j % 3 ? nullptr : &held});
       ASSERT_EQ(world.armsCollide(s1[i], s2[j]), expected) << i << " " << j;
-      ASSERT_EQ(world.armsCollide(q1[i], i % 2 ? &held : nullptr, q2[j], j % 3 ? nullptr : &held),
+      ASSERT_EQ(world.armsCollide({q1[i], i % 2 ? &held : nullptr, q2[j], j % 3 ? nullptr : &held}),
                 expected)
           << i << " " << j;
-      world.checkState(0, q1[j % q1.size()]);  // other poses in between must not leak
+      world.checkState({0, q1[j % q1.size()]});  // other poses in between must not leak
       touching += expected;
     }
   EXPECT_GT(touching, 20);
@@ -383,8 +384,8 @@ TEST(CollisionWorld, PaddingInflatesObstaclesButNotTheTableForCarriedObjects) {
   // Arm 0's capsule (r 0.05) lies along x from the base at z = 0.5 when q = 0.
   scene.objects.push_back(cylinder("O1", 0.5, 0.082, 0.5, 0.03, 0.1));
   CollisionWorld padded(robot, scene), exact(robot, scene, testing::exactSettings());
-  EXPECT_EQ(members(padded.checkState(0, q1(0)).hits), (std::vector<ObjectId>{0}));
-  EXPECT_TRUE(exact.checkState(0, q1(0)).hits.none());
+  EXPECT_EQ(members(padded.checkState({0, q1(0)}).hits), (std::vector<ObjectId>{0}));
+  EXPECT_TRUE(exact.checkState({0, q1(0)}).hits.none());
 }
 
 // certifyMotion is continuous: a 1 rad turn sweeps the capsule (r 0.05, x in [0.1, 0.5]) over
@@ -406,13 +407,13 @@ TEST(CollisionWorld, CertifyMotionFindsWhatLiesBetweenSamples) {
   post("outside_margin", angleFor(2.0 * margin));
   post("clear", angleFor(0.03));
   CollisionWorld world(robot, scene, testing::exactSettings());
-  EXPECT_TRUE(world.checkMotion(0, q1(0), q1(1.0), 1.0).hits.none());  // ends only
-  const auto r = world.certifyMotion(0, q1(0), q1(1.0));
+  EXPECT_TRUE(world.checkMotion({0, q1(0), q1(1.0)}, 1.0).hits.none());  // ends only
+  const auto r = world.certifyMotion({0, q1(0), q1(1.0)});
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{0, 1}));
   // Far from everything the motion needs few samples: the clearance lets it jump.
   CollisionWorld empty(robot, scene::Scene{}, testing::exactSettings());
-  empty.certifyMotion(0, q1(0), q1(1.0));
+  empty.certifyMotion({0, q1(0), q1(1.0)});
   EXPECT_LE(empty.collisionChecks(), 3u);
 }
 
@@ -440,9 +441,9 @@ TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
     JointVector a, b;
     randomMotion(rng, robot.arms[arm].home, 1.2, 0.5, a, b);
     const Attachment* att = i % 3 == 0 ? &held : nullptr;
-    const auto c = world.certifyMotion(arm, a, b, att, false);
-    const auto d = dense.checkMotion(arm, a, b, 0.002, att, false);
-    const auto l = loose.checkMotion(arm, a, b, 0.002, att, false);
+    const auto c = world.certifyMotion({arm, a, b, att, false});
+    const auto d = dense.checkMotion({arm, a, b, att, false}, 0.002);
+    const auto l = loose.checkMotion({arm, a, b, att, false}, 0.002);
     SCOPED_TRACE("motion " + std::to_string(i));
     EXPECT_TRUE(isSubset(d.hits, c.hits));
     EXPECT_TRUE(isSubset(c.hits, l.hits));
@@ -456,9 +457,9 @@ TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
     for (std::size_t o = 0; o < scene.objects.size(); ++o)
       if ((rng() & 3u) == 0) ignore.set(o);
     const std::uint64_t before = ignoring.collisionChecks();
-    const auto ci = ignoring.certifyMotion(arm, a, b, att, false, ignore);
+    const auto ci = ignoring.certifyMotion({arm, a, b, att, false, ignore});
     const std::uint64_t all_before = reference.collisionChecks();
-    reference.certifyMotion(arm, a, b, att, false);
+    reference.certifyMotion({arm, a, b, att, false});
     EXPECT_TRUE((ci.hits & ignore).none());
     EXPECT_TRUE(isSubset(d.hits & ~ignore, ci.hits));
     EXPECT_TRUE(isSubset(ci.hits, l.hits));
@@ -494,8 +495,8 @@ TEST(CollisionWorld, CertifyMotionMissesNoThinPost) {
     JointVector a, b;
     randomMotion(rng, robot.arms[arm].home, 1.0, 0.6, a, b);
     const Attachment* att = i % 3 == 0 ? &held : nullptr;
-    const auto c = world.certifyMotion(arm, a, b, att, false);
-    const auto d = dense.checkMotion(arm, a, b, 0.0005, att, false);
+    const auto c = world.certifyMotion({arm, a, b, att, false});
+    const auto d = dense.checkMotion({arm, a, b, att, false}, 0.0005);
     SCOPED_TRACE("motion " + std::to_string(i));
     EXPECT_TRUE(isSubset(d.hits, c.hits));
     EXPECT_TRUE(!d.fixed_collision || c.fixed_collision);
@@ -521,8 +522,8 @@ TEST(CollisionWorld, CertifyMotionMissesNoGrazingSelfCollision) {
     const int n = static_cast<int>(std::ceil(span / resolution));
     for (int i = 0; i <= n; ++i) {
       const JointVector q = a + (b - a) * (static_cast<double>(i) / n);
-      if (dense.checkState(arm, q).fixed_collision)
-        return dense.describeFixedCollision(arm, q).rfind("self", 0) == 0 ? 1 : -1;
+      if (dense.checkState({arm, q}).fixed_collision)
+        return dense.describeFixedCollision({arm, q}).rfind("self", 0) == 0 ? 1 : -1;
     }
     return 0;
   };
@@ -546,12 +547,12 @@ TEST(CollisionWorld, CertifyMotionMissesNoGrazingSelfCollision) {
       (c == 1 ? lo : hi) = mid;
     }
     const JointVector ga = a + lo * shift, gb = ga + step;
-    if (hi - lo > 1e-3 || dense.checkState(arm, ga).fixed_collision ||
-        dense.checkState(arm, gb).fixed_collision || selfContact(arm, ga, gb) != 1)
+    if (hi - lo > 1e-3 || dense.checkState({arm, ga}).fixed_collision ||
+        dense.checkState({arm, gb}).fixed_collision || selfContact(arm, ga, gb) != 1)
       continue;
     ++grazing;
     SCOPED_TRACE("motion " + std::to_string(tried));
-    EXPECT_TRUE(world.certifyMotion(arm, ga, gb, nullptr, true).fixed_collision);
+    EXPECT_TRUE(world.certifyMotion({arm, ga, gb, nullptr, true}).fixed_collision);
   }
   EXPECT_GE(grazing, 12);
 }
@@ -581,9 +582,9 @@ TEST(CollisionWorld, CertifyMotionFindsAThinSelfContact) {
       a << 0.0, 0.0;
       b << 0.5, 2.0;
       SCOPED_TRACE("phi " + std::to_string(phi) + " rho " + std::to_string(rho));
-      EXPECT_FALSE(world.checkState(0, a).fixed_collision);
-      EXPECT_FALSE(world.checkState(0, b).fixed_collision);
-      EXPECT_EQ(world.certifyMotion(0, a, b).fixed_collision, rho < 0.292);
+      EXPECT_FALSE(world.checkState({0, a}).fixed_collision);
+      EXPECT_FALSE(world.checkState({0, b}).fixed_collision);
+      EXPECT_EQ(world.certifyMotion({0, a, b}).fixed_collision, rho < 0.292);
     }
 }
 

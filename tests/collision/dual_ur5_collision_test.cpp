@@ -38,10 +38,10 @@ TEST(DualUr5Collision, HomesAreFreeAndApart) {
   const robot::RobotModel& robot = dualUr5();
   CollisionWorld world(robot, scene::Scene{});
   for (ArmId arm = 0; arm < kNumArms; ++arm) {
-    EXPECT_EQ(world.describeFixedCollision(arm, robot.arms[arm].home), "");
-    EXPECT_EQ(world.describeFixedCollision(arm, robot.arms[arm].drop), "");
+    EXPECT_EQ(world.describeFixedCollision({arm, robot.arms[arm].home}), "");
+    EXPECT_EQ(world.describeFixedCollision({arm, robot.arms[arm].drop}), "");
   }
-  EXPECT_FALSE(world.armsCollide(robot.arms[0].home, nullptr, robot.arms[1].home, nullptr));
+  EXPECT_FALSE(world.armsCollide({robot.arms[0].home, nullptr, robot.arms[1].home, nullptr}));
 }
 
 // R1 at home: objects 2 and 5 (small cylinders) centred on its upper-arm and wrist-2 bodies'
@@ -56,10 +56,10 @@ TEST(DualUr5Collision, ReportsExactlyTheObjectsOnTheArm) {
   scene.objects[2] = cylinderAt("O2", bodyCentre(r1, r1.home, "R1_upper_arm_capsule"), 0.02, 0.04);
   scene.objects[5] = cylinderAt("O5", bodyCentre(r1, r1.home, "R1_wrist_2_capsule"), 0.02, 0.04);
   CollisionWorld world(robot, scene);
-  const CheckResult r = world.checkState(0, r1.home);
+  const CheckResult r = world.checkState({0, r1.home});
   EXPECT_FALSE(r.fixed_collision);
   EXPECT_EQ(members(r.hits), (std::vector<ObjectId>{2, 5}));
-  EXPECT_TRUE(world.checkState(1, robot.arms[1].home).hits.none());
+  EXPECT_TRUE(world.checkState({1, robot.arms[1].home}).hits.none());
 }
 
 // The shortcuts of the broad phase never change an answer on the real cell: random
@@ -87,11 +87,12 @@ TEST(DualUr5Collision, BroadPhaseAgreesWithFcl) {
     if (i % 2) qa = robot.arms[0].home + 0.4 * qa;
     const Attachment* carried = i % 3 == 0 ? &att : nullptr;
     const ArmId arm = i % 4 == 0 ? 1 : 0;
-    const CheckResult f = fast.checkState(arm, qa, carried), s = slow.checkState(arm, qa, carried);
+    const CheckResult f = fast.checkState({arm, qa, carried}),
+                      s = slow.checkState({arm, qa, carried});
     ASSERT_EQ(f.fixed_collision, s.fixed_collision) << i;
     ASSERT_EQ(f.hits, s.hits) << i;
-    const bool c = fast.armsCollide(qa, carried, qb, nullptr);
-    ASSERT_EQ(c, slow.armsCollide(qa, carried, qb, nullptr)) << i;
+    const bool c = fast.armsCollide({qa, carried, qb, nullptr});
+    ASSERT_EQ(c, slow.armsCollide({qa, carried, qb, nullptr})) << i;
     fixed += f.fixed_collision;
     hits += static_cast<int>(f.hits.count());
     touching += c;

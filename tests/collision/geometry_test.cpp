@@ -27,7 +27,8 @@ std::vector<Eigen::Vector3d> surfacePoints(const Shape& shape, const Pose& pose)
       const double a = 2 * M_PI * u;
       switch (shape.type) {
         case ShapeType::Cylinder:
-          out.push_back(Eigen::Vector3d(d.x() * std::cos(a), d.x() * std::sin(a), (v - 0.5) * d.y()));
+          out.push_back(
+              Eigen::Vector3d(d.x() * std::cos(a), d.x() * std::sin(a), (v - 0.5) * d.y()));
           break;
         case ShapeType::Capsule: {
           const double polar = M_PI * v;
@@ -64,7 +65,7 @@ TEST(Geometry, SupportMatchesTheShapesPoints) {
       double best = -1e300;
       for (const auto& p : surfacePoints(shape, pose)) best = std::max(best, n.dot(p));
       const double s = support(shape, pose, n);
-      EXPECT_GE(s, best - 1e-12);         // an upper bound of every point
+      EXPECT_GE(s, best - 1e-12);          // an upper bound of every point
       EXPECT_LE(s, best + 2e-3) << trial;  // and reached (up to the sampling)
     }
 }

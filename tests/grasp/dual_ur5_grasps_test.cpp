@@ -43,7 +43,7 @@ void verifyCandidate(collision::CollisionWorld& world, ArmId arm, const GraspCan
   EXPECT_LT(poseDistance(robot::tcpPose(model, c.lift), lift), 1e-6);
   for (const JointVector* q : {&c.pregrasp, &c.grasp, &c.lift})
     EXPECT_TRUE(robot::withinLimits(model, *q));
-  EXPECT_FALSE(world.checkState(arm, c.grasp).fixed_collision);
+  EXPECT_FALSE(world.checkState({arm, c.grasp}).fixed_collision);
   EXPECT_LT((c.grasp - c.pregrasp).cwiseAbs().maxCoeff(), settings.max_joint_step + 1e-12);
   EXPECT_LT((c.grasp - c.lift).cwiseAbs().maxCoeff(), settings.max_joint_step + 1e-12);
   // The TCP is at the axis, the approach horizontal.

@@ -51,8 +51,9 @@ void expectPathRespectsBlockingSet(DiscWorld& w, const MotionQuery& q, const Mot
   ObjectSet allowed = r.blocking_set | q.gone;
   allowed.set(static_cast<std::size_t>(q.object));
   for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
-    const auto c = w.checkMotion(q.arm, p.waypoints[i], p.waypoints[i + 1], 0.0025,
-                                 p.carriedOn(i) ? &att : nullptr, false);
+    const auto c = w.checkMotion(
+        {q.arm, p.waypoints[i], p.waypoints[i + 1], p.carriedOn(i) ? &att : nullptr, false},
+        0.0025);
     EXPECT_FALSE(c.fixed_collision) << "segment " << i;
     EXPECT_TRUE(isSubset(c.hits, allowed)) << "segment " << i << " hits " << c.hits.to_string();
   }

@@ -56,13 +56,15 @@ class DiscWorld final : public PlanningWorld {
       for (const JointVector* q : {&g.grasp, &g.pregrasp, &g.lift})
         for (int j = 0; j < 2; ++j)
           if ((*q)[j] < arms[arm].lo[j] || (*q)[j] > arms[arm].hi[j]) ok = false;
-      if (ok && !checkState(arm, g.grasp, nullptr).fixed_collision) out.push_back(g);
+      if (ok && !checkState({arm, g.grasp}).fixed_collision) out.push_back(g);
     }
     return out;
   }
 
-  collision::CheckResult checkState(ArmId arm, const JointVector& q,
-                                    const collision::Attachment* att) override {
+  collision::CheckResult checkState(const collision::StateCheck& check) override {
+    const ArmId arm = check.arm;
+    const JointVector& q = check.q;
+    const collision::Attachment* att = check.attached;
     ++checks;
     collision::CheckResult r;
     for (int j = 0; j < 2; ++j)
@@ -88,19 +90,19 @@ class DiscWorld final : public PlanningWorld {
     return r;
   }
 
-  collision::CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                     double resolution, const collision::Attachment* att,
-                                     bool stop_on_fixed) override {
+  collision::CheckResult checkMotion(const collision::MotionCheck& check,
+                                     double resolution) override {
+    const JointVector &a = check.from, &b = check.to;
     const double span = (b - a).cwiseAbs().maxCoeff();
     const int steps = std::max(1, static_cast<int>(std::ceil(span / resolution)));
     collision::CheckResult r;
     for (int i = 0; i <= steps; ++i) {
       const JointVector q = a + (b - a) * (static_cast<double>(i) / steps);
-      const auto s = checkState(arm, q, att);
+      const auto s = checkState({check.arm, q, check.attached});
       r.hits |= s.hits;
       if (s.fixed_collision) {
         r.fixed_collision = true;
-        if (stop_on_fixed) break;
+        if (check.stop_on_fixed) break;
       }
     }
     return r;

@@ -84,8 +84,8 @@ void expectCertifiedFree(collision::CollisionWorld& world, const MotionQuery& q,
   ObjectSet hit;
   for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
     const collision::Attachment att = attachmentOn(q, p, i);
-    const auto c = world.certifyMotion(q.arm, p.waypoints[i], p.waypoints[i + 1],
-                                       p.carriedOn(i) ? &att : nullptr, false);
+    const auto c = world.certifyMotion(
+        {q.arm, p.waypoints[i], p.waypoints[i + 1], p.carriedOn(i) ? &att : nullptr, false});
     EXPECT_FALSE(c.fixed_collision) << "segment " << i << " of " << p.waypoints.size() - 1;
     if (i < p.grasp_index)  // the object is an obstacle until the hand closes on it
       EXPECT_FALSE(c.hits.test(static_cast<std::size_t>(q.object))) << "segment " << i;
@@ -115,10 +115,10 @@ void expectPathRespectsBlockingSet(collision::CollisionWorld& world, const Motio
   for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i) {
     if (i == p.grasp_index) allowed.set(static_cast<std::size_t>(q.object));  // held from here
     const collision::Attachment att = attachmentOn(q, p, i);
-    const auto c = world.checkMotion(q.arm, p.waypoints[i], p.waypoints[i + 1], 0.01,
-                                     p.carriedOn(i) ? &att : nullptr, false);
+    const auto c = world.checkMotion(
+        {q.arm, p.waypoints[i], p.waypoints[i + 1], p.carriedOn(i) ? &att : nullptr, false}, 0.01);
     EXPECT_FALSE(c.fixed_collision)
-        << "segment " << i << ": " << world.describeFixedCollision(q.arm, p.waypoints[i + 1]);
+        << "segment " << i << ": " << world.describeFixedCollision({q.arm, p.waypoints[i + 1]});
     EXPECT_TRUE(isSubset(c.hits, allowed)) << "segment " << i << " hits " << c.hits.to_string();
   }
   expectCertifiedFree(world, q, r);

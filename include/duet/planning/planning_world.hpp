@@ -28,32 +28,24 @@ class PlanningWorld {
   virtual JointVector drop(ArmId arm) const = 0;
   /// Reachable grasps of `object` by `arm`, deterministic order.
   virtual std::vector<grasp::GraspCandidate> graspCandidates(ArmId arm, ObjectId object) = 0;
-  virtual collision::CheckResult checkState(ArmId arm, const JointVector& q,
-                                            const collision::Attachment* attached) = 0;
+  virtual collision::CheckResult checkState(const collision::StateCheck& check) = 0;
   /// As collision::CollisionWorld::checkMotion.
-  virtual collision::CheckResult checkMotion(ArmId arm, const JointVector& a, const JointVector& b,
-                                             double resolution,
-                                             const collision::Attachment* attached,
-                                             bool stop_on_fixed) = 0;
-  /// As collision::CollisionWorld::checkCarriedMotion: what carrying `attached` adds to the
-  /// motion's checkMotion answer without it. The default answers checkMotion with it (a
+  virtual collision::CheckResult checkMotion(const collision::MotionCheck& check,
+                                             double resolution) = 0;
+  /// As collision::CollisionWorld::checkCarriedMotion: what carrying `check.attached` adds to
+  /// the motion's checkMotion answer without it. The default answers checkMotion with it (a
   /// superset, as good for a label).
-  virtual collision::CheckResult checkCarriedMotion(ArmId arm, const JointVector& a,
-                                                    const JointVector& b, double resolution,
-                                                    const collision::Attachment& attached,
-                                                    bool stop_on_fixed) {
-    return checkMotion(arm, a, b, resolution, &attached, stop_on_fixed);
+  virtual collision::CheckResult checkCarriedMotion(const collision::MotionCheck& check,
+                                                    double resolution) {
+    return checkMotion(check, resolution);
   }
   /// As collision::CollisionWorld::certifyMotion: a check of the straight motion fine enough
   /// that a motion certified free is free everywhere in between. The default samples with
   /// checkMotion at resolution 0.0025 (for test worlds without a displacement bound). Objects
-  /// in `ignore` are not reported.
-  virtual collision::CheckResult certifyMotion(ArmId arm, const JointVector& a,
-                                               const JointVector& b,
-                                               const collision::Attachment* attached,
-                                               bool stop_on_fixed, const ObjectSet& ignore) {
-    auto r = checkMotion(arm, a, b, 0.0025, attached, stop_on_fixed);
-    r.hits &= ~ignore;
+  /// in `check.ignore` are not reported.
+  virtual collision::CheckResult certifyMotion(const collision::MotionCheck& check) {
+    auto r = checkMotion(check, 0.0025);
+    r.hits &= ~check.ignore;
     return r;
   }
   /// True when `object`'s geometry is symmetric about its frame's z axis (an upright cylinder):

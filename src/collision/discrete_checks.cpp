@@ -1,0 +1,277 @@
+// Discrete checks: one configuration (checkState), a sampled motion (checkMotion,
+// checkCarriedMotion) and arm against arm (armsCollide, snapshots).
+
+#include <cmath>
+
+#include "discrete_checks.hpp"
+#include "duet/collision/collision_world.hpp"
+#include "duet/core/error.hpp"
+
+namespace duet::collision {
+
+using detail::Aabb;
+using detail::ArmState;
+using detail::Body;
+
+namespace detail {
+
+bool fixedCollision(Query& q, ArmId arm, std::string* what, bool bodies) {
+  const CollisionModel::Data& m = q.m;
+  const ArmState& d = q.posed(arm);
+  const ArmBodies& k = *d.model;
+  const int n_cells = static_cast<int>(m.cells.size());
+  const auto describe = [&](const std::string& text) {
+    if (what) *what = text;
+    return true;
+  };
+  const auto cellName = [&](int c) {
+    return c == m.table ? std::string("table") : "cell body '" + m.cells[c].name() + "'";
+  };
+  const bool bp = m.settings.broad_phase;  // group boxes are broad phase too
+  // Without `bodies`, of the arm's bodies only those carrying adds (the closed hand's).
+  const auto skip = [&](int i) { return !bodies && !k.closed_only[static_cast<std::size_t>(i)]; };
+  for (std::size_t g = 0; g < k.groups.size(); ++g) {
+    const Aabb& box = d.group_box[g];
+    for (int c = 0; c < n_cells; ++c) {
+      if (bp && !box.overlaps(m.cells[c].box)) continue;
+      for (int i : k.groups[g].members)
+        if (!skip(i) && !k.cell_excluded[i * n_cells + c] && q.touch(d.bodies[i], m.cells[c]))
+          return describe("'" + d.bodies[i].name() + "' vs " + cellName(c));
+    }
+    for (const Body& f : m.fixed) {
+      if (bp && !box.overlaps(f.box)) continue;
+      for (int i : k.groups[g].members)
+        if (!skip(i) && q.touch(d.bodies[i], f))
+          return describe("'" + d.bodies[i].name() + "' vs fixed object '" + f.name() + "'");
+    }
+  }
+  if (k.parked && !k.parked->empty() && (!bp || d.box.overlaps(k.parked_box))) {
+    const auto parkedHit = [&](const Body& x) -> const Body* {
+      if (bp && !x.box.overlaps(k.parked_box)) return nullptr;
+      for (const Body& p : *k.parked)
+        if (q.touch(x, p)) return &p;
+      return nullptr;
+    };
+    for (std::size_t g = 0; g < k.groups.size(); ++g) {
+      if (bp && !d.group_box[g].overlaps(k.parked_box)) continue;
+      for (int i : k.groups[g].members)
+        if (const Body* p = skip(i) ? nullptr : parkedHit(d.bodies[i]))
+          return describe("'" + d.bodies[i].name() + "' vs the other arm at home ('" + p->name() +
+                          "')");
+    }
+    if (d.carried)
+      if (const Body* p = parkedHit(*d.carried))
+        return describe("carried object vs the other arm at home ('" + p->name() + "')");
+  }
+  for (const auto& sg : k.self_groups) {
+    const Body& x = d.bodies[sg.i];
+    if (bp && !x.box.overlaps(d.group_box[static_cast<std::size_t>(sg.group)])) continue;
+    for (int j : sg.js)
+      if (!(skip(sg.i) && skip(j)) && q.touch(x, d.bodies[j]))
+        return describe("self '" + x.name() + "' vs '" + d.bodies[j].name() + "'");
+  }
+  if (d.carried) {
+    const Body& c = *d.carried;
+    for (int i = 0; i < n_cells; ++i)
+      if (i == m.table && d.lifted ? q.touch(*d.lifted, m.exact_table) : q.touch(c, m.cells[i]))
+        return describe("carried object vs " + cellName(i));
+    for (const Body& f : m.fixed)
+      if (q.touch(c, f)) return describe("carried object vs fixed object '" + f.name() + "'");
+    for (int i = 0; i < static_cast<int>(d.bodies.size()); ++i)
+      if (!k.holds[i] && q.touch(c, d.bodies[i]))
+        return describe("carried object vs '" + d.bodies[i].name() + "'");
+  }
+  return false;
+}
+
+void removableHits(Query& q, ArmId arm, ObjectSet& hits, bool bodies) {
+  const CollisionModel::Data& m = q.m;
+  const ArmState& d = q.posed(arm);
+  const ArmBodies& k = *d.model;
+  for (int o = 0; o < static_cast<int>(m.removable.size()); ++o) {
+    if (o == d.carried_id || hits.test(o)) continue;
+    const Body& obj = m.removable[o];
+    if (m.settings.broad_phase && !d.box.overlaps(obj.box)) continue;
+    bool hit = d.carried && q.touch(*d.carried, obj);
+    for (std::size_t g = 0; !hit && g < k.groups.size(); ++g) {
+      if (m.settings.broad_phase && !d.group_box[g].overlaps(obj.box)) continue;
+      for (int i : k.groups[g].members)
+        if ((bodies || k.closed_only[static_cast<std::size_t>(i)]) &&
+            (hit = q.touch(d.bodies[i], obj)))
+          break;
+    }
+    if (hit) hits.set(o);
+  }
+}
+
+namespace {
+
+bool armsTouch(Query& q) {
+  const ArmState& p = q.posed(0);
+  const ArmState& r = q.posed(1);
+  const bool bp = q.m.settings.broad_phase;
+  if (bp && !p.box.overlaps(r.box)) return false;
+  const auto bodyVsArm = [&](const Body& x, const ArmState& other) {
+    if (bp && !x.box.overlaps(other.box)) return false;
+    const ArmBodies& k = *other.model;
+    for (std::size_t g = 0; g < k.groups.size(); ++g) {
+      if (bp && !x.box.overlaps(other.group_box[g])) continue;
+      for (int j : k.groups[g].members)
+        if (q.touch(x, other.bodies[j])) return true;
+    }
+    return other.carried && q.touch(x, *other.carried);
+  };
+  const ArmBodies& k = *p.model;
+  for (std::size_t g = 0; g < k.groups.size(); ++g) {
+    if (bp && !p.group_box[g].overlaps(r.box)) continue;
+    for (int i : k.groups[g].members)
+      if (bodyVsArm(p.bodies[i], r)) return true;
+  }
+  return p.carried && bodyVsArm(*p.carried, r);
+}
+
+/// checkMotion's sampling: `steps` samples' worth of segments, both ends included.
+CheckResult sampleMotion(Query& q, const MotionCheck& check, double steps, bool bodies) {
+  checkArm(check.arm);
+  const JointVector &a = check.from, &b = check.to;
+  const int segments = a.size() == 0 ? 0 : static_cast<int>(std::ceil(std::max(0.0, steps - 1e-9)));
+  CheckResult out;
+  out.hits = check.ignore;
+  JointVector& s = q.select(check.arm, check.attached).sample;
+  const robot::ArmModel& model = q.m.robot->arms[static_cast<std::size_t>(check.arm)];
+  for (int i = 0; i <= segments; ++i) {
+    const double t = segments == 0 ? 0.0 : static_cast<double>(i) / segments;
+    s.noalias() = a + t * (b - a);
+    if (i == segments) s = b;  // exact end
+    q.c.count(check.arm);
+    q.pose(model, check.arm, s, check.attached);
+    if (!out.fixed_collision) out.fixed_collision = fixedCollision(q, check.arm, nullptr, bodies);
+    removableHits(q, check.arm, out.hits, bodies);
+    if (out.fixed_collision && check.stop_on_fixed) break;
+  }
+  out.hits &= ~check.ignore;
+  return out;
+}
+
+double motionSteps(const MotionCheck& check, double resolution) {
+  DUET_THROW_UNLESS(resolution > 0.0 && std::isfinite(resolution),
+                    "collision world: motion resolution must be positive");
+  DUET_THROW_UNLESS(check.from.size() == check.to.size(),
+                    "collision world: motion ends differ in size");
+  const double span = check.from.size() == 0 ? 0.0 : (check.to - check.from).cwiseAbs().maxCoeff();
+  return span / resolution;
+}
+
+}  // namespace
+}  // namespace detail
+
+CheckResult CollisionWorld::checkState(CollisionContext& context, const StateCheck& check) const {
+  detail::checkArm(check.arm);
+  detail::Query q(*model_, context);
+  q.c.count(check.arm);
+  q.pose(robot().arms[static_cast<std::size_t>(check.arm)], check.arm, check.q, check.attached);
+  CheckResult out;
+  out.fixed_collision = detail::fixedCollision(q, check.arm, nullptr, true);
+  detail::removableHits(q, check.arm, out.hits, true);
+  return out;
+}
+
+CheckResult CollisionWorld::checkMotion(CollisionContext& context, const MotionCheck& check,
+                                        double resolution) const {
+  detail::Query q(*model_, context);
+  return detail::sampleMotion(q, check, detail::motionSteps(check, resolution), true);
+}
+
+CheckResult CollisionWorld::checkCarriedMotion(CollisionContext& context, const MotionCheck& check,
+                                               double resolution) const {
+  DUET_THROW_UNLESS(check.attached != nullptr,
+                    "collision world: checkCarriedMotion needs an attachment");
+  detail::Query q(*model_, context);
+  return detail::sampleMotion(q, check, detail::motionSteps(check, resolution), false);
+}
+
+std::string CollisionWorld::describeFixedCollision(CollisionContext& context,
+                                                   const StateCheck& check) const {
+  detail::checkArm(check.arm);
+  detail::Query q(*model_, context);
+  q.pose(robot().arms[static_cast<std::size_t>(check.arm)], check.arm, check.q, check.attached);
+  std::string what;
+  detail::fixedCollision(q, check.arm, &what, true);
+  return what;
+}
+
+struct ArmSnapshot::Data {
+  const CollisionModel* model = nullptr;
+  ArmId arm = 0;
+  bool closed = false;  // the hand's preshape
+  std::vector<Body::Placement> bodies;
+  std::vector<Aabb> groups;
+  Aabb box;
+  ObjectId carried = -1;
+  Body::Placement carried_at{};
+};
+
+ArmSnapshot::ArmSnapshot() = default;
+ArmSnapshot::~ArmSnapshot() = default;
+ArmSnapshot::ArmSnapshot(ArmSnapshot&&) noexcept = default;
+ArmSnapshot& ArmSnapshot::operator=(ArmSnapshot&&) noexcept = default;
+
+ArmSnapshot CollisionWorld::snapshot(CollisionContext& context, const StateCheck& check) const {
+  detail::checkArm(check.arm);
+  detail::Query q(*model_, context);
+  q.pose(robot().arms[static_cast<std::size_t>(check.arm)], check.arm, check.q, check.attached);
+  const ArmState& d = q.posed(check.arm);
+  ArmSnapshot out;
+  out.data_ = std::make_unique<ArmSnapshot::Data>();
+  ArmSnapshot::Data& s = *out.data_;
+  s.model = model_.get();
+  s.arm = check.arm;
+  s.closed = check.attached != nullptr;
+  s.bodies.reserve(d.bodies.size());
+  for (const Body& b : d.bodies) s.bodies.push_back(b.placement());
+  s.groups = d.group_box;
+  s.box = d.box;
+  s.carried = d.carried_id;
+  if (d.carried) s.carried_at = d.carried->placement();
+  return out;
+}
+
+bool CollisionWorld::armsCollide(CollisionContext& context, const ArmSnapshot& first,
+                                 const ArmSnapshot& second) const {
+  const ArmSnapshot* snaps[kNumArms] = {&first, &second};
+  for (int a = 0; a < kNumArms; ++a) {
+    DUET_THROW_UNLESS(snaps[a]->data_ && snaps[a]->data_->arm == a,
+                      "collision world: armsCollide needs a snapshot of R1, then one of R2");
+    DUET_THROW_UNLESS(snaps[a]->data_->model == model_.get(),
+                      "collision world: armsCollide needs snapshots of this world's model");
+  }
+  detail::Query q(*model_, context);
+  q.c.count(kNumArms);
+  if (settings().broad_phase && !first.data_->box.overlaps(second.data_->box)) return false;
+  for (int a = 0; a < kNumArms; ++a) {
+    const ArmSnapshot::Data& s = *snaps[a]->data_;
+    ArmState& d = q.select(a, s.closed ? &detail::kAnyAttachment : nullptr);
+    for (std::size_t i = 0; i < d.bodies.size(); ++i) d.bodies[i].restore(s.bodies[i]);
+    d.group_box = s.groups;
+    d.box = s.box;
+    d.carried_id = s.carried;
+    d.carried = nullptr;
+    d.lifted = nullptr;  // armsTouch does not look at the table
+    if (s.carried >= 0) {
+      d.carried_slot.geo = &q.m.carried[static_cast<std::size_t>(s.carried)];
+      d.carried = &d.carried_slot;
+      d.carried->restore(s.carried_at);
+    }
+  }
+  return detail::armsTouch(q);
+}
+
+bool CollisionWorld::armsCollide(CollisionContext& context, const ArmsCheck& check) const {
+  detail::Query q(*model_, context);
+  q.c.count(kNumArms);
+  q.pose(robot().arms[0], 0, check.q1, check.attached1);
+  q.pose(robot().arms[1], 1, check.q2, check.attached2);
+  return detail::armsTouch(q);
+}
+
+}  // namespace duet::collision

@@ -1,0 +1,23 @@
+#pragma once
+
+// Shape kinds, as the pair kernels are chosen by them (dispatch.hpp).
+
+#include "../body.hpp"
+
+namespace duet::collision::detail {
+
+/// Round: the shape is its bounding capsule (spheres, capsules).
+enum class Kind { Round, Cylinder, Box };
+
+inline Kind kindOf(const Body& x) noexcept {
+  switch (x.shape().type) {
+    case ShapeType::Box:
+      return Kind::Box;
+    case ShapeType::Cylinder:
+      return Kind::Cylinder;
+    default:
+      return Kind::Round;
+  }
+}
+
+}  // namespace duet::collision::detail
