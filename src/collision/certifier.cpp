@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "clearance.hpp"
-#include "discrete_checks.hpp"
 #include "duet/collision/collision_world.hpp"
 #include "duet/core/error.hpp"
 #include "motion_bounds.hpp"
+#include "posing.hpp"
 
 namespace duet::collision {
 namespace detail {
