@@ -133,6 +133,25 @@ TEST(CollisionContext, BelongsToItsModel) {
   EXPECT_EQ(of_b.checks(0), 1u);
 }
 
+// Two worlds over one model answer alike and count their own checks; a context of the model
+// serves either.
+TEST(CollisionContext, WorldsShareAModel) {
+  const robot::RobotModel two =
+      cell(twoJointArm("R1", translation(0, 0, 0.3)), twoJointArm("R2", translation(0, 2, 0.3)));
+  CollisionWorld first(two, scene::Scene{});
+  CollisionWorld second(first.sharedModel());
+  EXPECT_EQ(&first.model(), &second.model());
+  const JointVector folded = (JointVector(2) << 0.0, M_PI).finished();
+  EXPECT_TRUE(first.checkState({0, folded}).fixed_collision);
+  EXPECT_TRUE(second.checkState({0, folded}).fixed_collision);
+  const JointVector stretched = JointVector::Zero(2);
+  EXPECT_TRUE(second.checkMotion({0, stretched, folded, nullptr, false}, 0.1).fixed_collision);
+  EXPECT_EQ(first.collisionChecks(), 1u);
+  EXPECT_EQ(second.collisionChecks(0), 1u + 33u);  // pi / 0.1: 32 segments, 33 samples
+  CollisionContext own(first.model());
+  EXPECT_EQ(second.describeFixedCollision(own, {0, folded}), "self 'R1_upper/0' vs 'R1_palm/0'");
+}
+
 // The two-joint fixture lists one self pair (upper arm, palm); the forearm and the palm move
 // with the last joint, so they hold a carried object; the table is the only cell body.
 TEST(CollisionContext, AllowedCollisionTable) {

@@ -466,6 +466,10 @@ TEST(CollisionWorld, CertifyMotionBracketedByDenseSampling) {
     EXPECT_TRUE(!d.fixed_collision || ci.fixed_collision);
     EXPECT_TRUE(!ci.fixed_collision || l.fixed_collision);
     EXPECT_LE(ignoring.collisionChecks() - before, reference.collisionChecks() - all_before);
+    // Sampled, ignoring is exactly leaving the ignored objects out of the answer.
+    const auto di = dense.checkMotion({arm, a, b, att, false, ignore}, 0.002);
+    EXPECT_EQ(di.hits, d.hits & ~ignore);
+    EXPECT_EQ(di.fixed_collision, d.fixed_collision);
   }
   EXPECT_GT(hits, 40);  // the sample exercises both answers
   EXPECT_GT(fixed, 10);
