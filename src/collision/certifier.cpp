@@ -135,7 +135,7 @@ CheckResult CollisionWorld::certifyMotion(CollisionContext& context,
                                                  std::to_string(model.dof()) +
                                                  " joint values, got " + std::to_string(a.size()));
   detail::Query q(*model_, context);
-  detail::ArmState& d = q.select(arm, attached);
+  detail::ArmState& d = q.select(arm, attached != nullptr);
   double carried_extra = 0.0;
   if (attached && attached->object >= 0 &&
       attached->object < static_cast<int>(q.m.removable.size()))

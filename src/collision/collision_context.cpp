@@ -5,7 +5,7 @@
 
 namespace duet::collision {
 
-CollisionContext::Data::Data(const CollisionModel::Data& m) : model(m) {
+CollisionContext::Data::Data(const CollisionModel::Data& m) {
   for (int a = 0; a < kNumArms; ++a) {
     for (int h = 0; h < 2; ++h) {
       detail::ArmState& d = preshapes[a][h];

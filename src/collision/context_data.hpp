@@ -59,7 +59,6 @@ namespace duet::collision {
 
 struct CollisionContext::Data {
   explicit Data(const CollisionModel::Data& m);
-  const CollisionModel::Data& model;
   std::array<std::array<detail::ArmState, 2>, kNumArms> preshapes;
   std::array<detail::ArmState*, kNumArms> arms{};  // the preshape posed last, per arm
   fcl::CollisionResultd result;

@@ -137,7 +137,7 @@ CheckResult sampleMotion(Query& q, const MotionCheck& check, double steps, bool 
   const int segments = a.size() == 0 ? 0 : static_cast<int>(std::ceil(std::max(0.0, steps - 1e-9)));
   CheckResult out;
   out.hits = check.ignore;
-  JointVector& s = q.select(check.arm, check.attached).sample;
+  JointVector& s = q.select(check.arm, check.attached != nullptr).sample;
   const robot::ArmModel& model = q.m.robot->arms[static_cast<std::size_t>(check.arm)];
   for (int i = 0; i <= segments; ++i) {
     const double t = segments == 0 ? 0.0 : static_cast<double>(i) / segments;
@@ -250,7 +250,7 @@ bool CollisionWorld::armsCollide(CollisionContext& context, const ArmSnapshot& f
   if (settings().broad_phase && !first.data_->box.overlaps(second.data_->box)) return false;
   for (int a = 0; a < kNumArms; ++a) {
     const ArmSnapshot::Data& s = *snaps[a]->data_;
-    ArmState& d = q.select(a, s.closed ? &detail::kAnyAttachment : nullptr);
+    ArmState& d = q.select(a, s.closed);
     for (std::size_t i = 0; i < d.bodies.size(); ++i) d.bodies[i].restore(s.bodies[i]);
     d.group_box = s.groups;
     d.box = s.box;

@@ -8,9 +8,6 @@
 
 namespace duet::collision::detail {
 
-/// An attachment standing for "the hand is closed" where only the preshape matters.
-inline const Attachment kAnyAttachment{};
-
 /// First fixed collision of the posed arm; `what` gets its description when given. With
 /// `bodies` false only the carried object's and the closed hand's (checkCarriedMotion).
 bool fixedCollision(Query& q, ArmId arm, std::string* what, bool bodies);

@@ -17,7 +17,7 @@ void checkArm(ArmId arm) {
 
 void Query::pose(const robot::ArmModel& model, ArmId arm, const JointVector& q,
                  const Attachment* attached) {
-  ArmState& d = select(arm, attached);
+  ArmState& d = select(arm, attached != nullptr);
   const ArmBodies& k = *d.model;
   DUET_THROW_UNLESS(q.size() == model.dof(), "collision world: arm " + model.name + ": expected " +
                                                  std::to_string(model.dof()) +

@@ -23,9 +23,9 @@ struct Query {
   }
 
   /// The arm's state in the hand's preshape: closed exactly while it carries something.
-  ArmState& select(ArmId arm, const Attachment* attached) {
+  ArmState& select(ArmId arm, bool closed) {
     c.arms[static_cast<std::size_t>(arm)] =
-        &c.preshapes[static_cast<std::size_t>(arm)][attached ? 1 : 0];
+        &c.preshapes[static_cast<std::size_t>(arm)][closed ? 1 : 0];
     return *c.arms[static_cast<std::size_t>(arm)];
   }
   ArmState& posed(ArmId arm) { return *c.arms[static_cast<std::size_t>(arm)]; }
