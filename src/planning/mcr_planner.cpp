@@ -280,7 +280,7 @@ struct McrPlanner::Impl {
         const double g = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
         q[j] = std::clamp((*anchors[k])[j] + sigma * g, rm.lo[j], rm.hi[j]);
       }
-      const auto r = world.checkState(arm, q, nullptr);
+      const auto r = world.checkState({arm, q});
       if (r.fixed_collision) continue;
       addVertex(rm, q, r.hits);
       ++added;
@@ -310,7 +310,7 @@ struct McrPlanner::Impl {
     for (const JointVector& q : anchors) {
       if (added() >= near) break;
       if (std::find(rm.q.begin(), rm.q.end(), q) != rm.q.end()) continue;
-      const auto r = world.checkState(arm, q, nullptr);
+      const auto r = world.checkState({arm, q});
       if (!r.fixed_collision) addVertex(rm, q, r.hits);
     }
     std::vector<const JointVector*> around;
