@@ -14,6 +14,7 @@ option(DUET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DUET_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 include(GNUInstallDirs)
+include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/DuetModule.cmake)
 

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev graphviz
   python3-numpy python3-yaml python3-pytest
   libjs-three chromium
+  clang-14 libfuzzer-14-dev   # sanitizer and fuzzing builds (docs/hardening.md)
 )
 # Node.js runs the player's browser tests; a machine with its own Node.js (and npm) keeps it.
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)

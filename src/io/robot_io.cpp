@@ -1,19 +1,18 @@
 #include "duet/io/robot_io.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "duet/core/error.hpp"
 #include "duet/io/paths.hpp"
+#include "yaml_reader.hpp"
 
 namespace duet::io {
 
@@ -24,90 +23,24 @@ using robot::ArmModel;
 using robot::RobotModel;
 using CollisionBody = robot::CollisionBody;
 
-/// Error helpers: one line, "file:line: key 'k': message".
-[[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& key,
-                       const std::string& message) {
-  std::ostringstream os;
-  os << file;
-  if (node.IsDefined() && node.Mark().line >= 0) os << ":" << node.Mark().line + 1;
-  os << ": key '" << key << "': " << message;
-  throw Error(os.str());
-}
+using detail::inQuotes;
+using detail::Value;
+using Fields = std::map<std::string, Value>;
 
-std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined()) return "nothing";
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "null";
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    default:
-      return "something else";
-  }
-}
+/// A robot description's reader: the shared YAML reader and the [link, link] pairs of this
+/// format.
+class Reader : public detail::YamlReader {
+ public:
+  using YamlReader::YamlReader;
 
-struct Reader {
-  std::string file;
-
-  void allowOnly(const YAML::Node& map, const std::string& where,
-                 std::initializer_list<const char*> keys) const {
-    for (const auto& item : map) {
-      const std::string key = item.first.as<std::string>();
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
-        fail(file, item.first, where.empty() ? key : where + "." + key, "unknown key");
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& where,
-                      const std::string& key) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined()) fail(file, map, where.empty() ? key : where + "." + key, "missing");
-    return node;
-  }
-
-  std::string string(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(file, node, key, "expected a string, got " + describe(node));
-    return node.Scalar();
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    double v = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v))
-      fail(file, node, key, "expected a finite number, got " + describe(node));
-    return v;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    bool v = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
-      fail(file, node, key, "expected true or false, got " + describe(node));
-    return v;
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence())
-      fail(file, node, key, "expected a list of numbers, got " + describe(node));
-    std::vector<double> out;
-    for (std::size_t i = 0; i < node.size(); ++i)
-      out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-
-  std::vector<std::pair<std::string, std::string>> namePairs(const YAML::Node& node,
-                                                             const std::string& key) const {
-    if (!node.IsSequence())
-      fail(file, node, key, "expected a list of [link, link], got " + describe(node));
-    std::vector<std::pair<std::string, std::string>> out;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      const YAML::Node item = node[i];
-      const std::string k = key + "[" + std::to_string(i) + "]";
-      if (!item.IsSequence() || item.size() != 2)
-        fail(file, item, k, "expected [link, link], got " + describe(item));
-      out.emplace_back(string(item[0], k), string(item[1], k));
+  std::vector<std::pair<Value, Value>> namePairs(const Value& v) const {
+    std::vector<std::pair<Value, Value>> out;
+    for (const Value& item : list(v, "a list of [link, link]")) {
+      const auto pair = list(item, "[link, link]");
+      if (pair.size() != 2) fail(item, "[link, link]");
+      string(pair[0], "a link name");
+      string(pair[1], "a link name");
+      out.emplace_back(pair[0], pair[1]);
     }
     return out;
   }
@@ -133,18 +66,26 @@ struct UrdfTree {
   urdf::ModelInterfaceSharedPtr model;
   std::map<std::string, Pose> world_pose;  ///< at q = 0
 
-  void computePoses(const urdf::LinkConstSharedPtr& link, const Pose& pose) {
-    world_pose[link->name] = pose;
-    for (const auto& joint : link->child_joints) {
-      const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
-      if (child) computePoses(child, pose * toPose(joint->parent_to_joint_origin_transform));
+  /// World poses of every link, root first (iterative: a chain may be kMaxUrdfLinks deep).
+  void computePoses() {
+    std::vector<std::pair<urdf::LinkConstSharedPtr, Pose>> stack = {
+        {model->getRoot(), Pose::Identity()}};
+    while (!stack.empty()) {
+      const auto [link, pose] = stack.back();
+      stack.pop_back();
+      world_pose[link->name] = pose;
+      for (const auto& joint : link->child_joints) {
+        const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
+        if (child)
+          stack.emplace_back(child, pose * toPose(joint->parent_to_joint_origin_transform));
+      }
     }
   }
 
-  urdf::LinkConstSharedPtr link(const std::string& name, const std::string& key,
-                                const Reader& reader, const YAML::Node& node) const {
+  urdf::LinkConstSharedPtr link(const Reader& reader, const Value& v) const {
+    const std::string name = reader.string(v, "a link name");
     urdf::LinkConstSharedPtr l = model->getLink(name);
-    if (!l) fail(reader.file, node, key, "link '" + name + "' is not in " + file);
+    if (!l) reader.fail(v.line, v.path, "a link of " + file, inQuotes(name));
     return l;
   }
 
@@ -175,8 +116,11 @@ struct UrdfTree {
           break;
         default:
           throw Error(file + ": link '" + link.name + "': collision '" + body.name +
-                      "': only box, cylinder and sphere are supported (no meshes)");
+                      "': expected a box, cylinder or sphere, got a mesh");
       }
+      if (!body.shape.dims.allFinite() || !(body.shape.dims.array() >= 0.0).all())
+        throw Error(file + ": link '" + link.name + "': collision '" + body.name +
+                    "': expected finite, non-negative dimensions, got others");
       out.push_back(body);
     }
     return out;
@@ -186,9 +130,11 @@ struct UrdfTree {
 /// Checks that the chain follows the UR standard-DH layout and reads its parameters.
 robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
   auto bad = [&](const std::string& what) -> robot::UrParameters {
-    throw Error(file + ": arm " + arm.name + ": ur_kinematics is true but " + what);
+    throw Error(file + ": arm " + arm.name +
+                ": expected a chain in the UR standard-DH layout (ur_kinematics is true), got " +
+                what);
   };
-  if (arm.dof() != 6) return bad("the chain has " + std::to_string(arm.dof()) + " joints, not 6");
+  if (arm.dof() != 6) return bad(std::to_string(arm.dof()) + " joints");
   const double tol = 1e-9;
   const Eigen::Matrix3d rx90 =
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -198,16 +144,16 @@ robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
   for (int j = 0; j < 6; ++j) {
     const auto& joint = arm.joints[static_cast<std::size_t>(j)];
     if (!joint.axis.isApprox(Eigen::Vector3d::UnitZ(), tol))
-      bad("joint '" + joint.name + "' does not turn about its z axis");
+      bad("joint '" + joint.name + "' not turning about its z axis");
     if (!joint.origin.linear().isApprox(rotations[j], tol))
-      bad("joint '" + joint.name + "' is not oriented as standard DH requires");
+      bad("joint '" + joint.name + "' not oriented as standard DH requires");
   }
   auto t = [&](int j) { return arm.joints[static_cast<std::size_t>(j)].origin.translation(); };
   const bool layout = t(0).head<2>().norm() < tol && t(1).norm() < tol &&
                       std::abs(t(2).y()) + std::abs(t(2).z()) < tol && std::abs(t(3).y()) < tol &&
                       std::abs(t(4).x()) + std::abs(t(4).z()) < tol &&
                       std::abs(t(5).x()) + std::abs(t(5).z()) < tol;
-  if (!layout) bad("the joint offsets do not follow the standard DH layout");
+  if (!layout) bad("joint offsets outside the standard DH layout");
   robot::UrParameters ur;
   ur.d1 = t(0).z();
   ur.a2 = t(2).x();
@@ -218,44 +164,45 @@ robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
   return ur;
 }
 
-ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Reader& reader,
+ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& reader,
                  const UrdfTree& tree) {
-  const std::string where = "arms." + arm_name;
-  if (!node.IsMap()) fail(reader.file, node, where, "expected a map, got " + describe(node));
-  reader.allowOnly(
-      node, where,
+  const Fields f = reader.fields(
+      node,
       {"base_link", "tip_link", "tcp_link", "home", "drop", "ur_kinematics", "max_acceleration",
-       "self_collision_exclusions", "cell_exclusions", "hand_preshapes"});
+       "self_collision_exclusions", "cell_exclusions", "hand_preshapes"},
+      "an arm");
   ArmModel arm;
   arm.name = arm_name;
-  const YAML::Node base_node = reader.required(node, where, "base_link");
-  const YAML::Node tip_node = reader.required(node, where, "tip_link");
-  arm.base_link = reader.string(base_node, where + ".base_link");
-  arm.tip_link = reader.string(tip_node, where + ".tip_link");
-  arm.tcp_link =
-      node["tcp_link"] ? reader.string(node["tcp_link"], where + ".tcp_link") : arm.tip_link;
-  const auto base = tree.link(arm.base_link, where + ".base_link", reader, base_node);
-  const auto tip = tree.link(arm.tip_link, where + ".tip_link", reader, tip_node);
-  tree.link(arm.tcp_link, where + ".tcp_link", reader, node["tcp_link"] ? node["tcp_link"] : node);
+  const Value& base_node = reader.required(f, node, "base_link", "a link name");
+  const Value& tip_node = reader.required(f, node, "tip_link", "a link name");
+  const Value* tcp_node = Reader::optional(f, "tcp_link");
+  const auto base = tree.link(reader, base_node);
+  const auto tip = tree.link(reader, tip_node);
+  arm.base_link = base->name;
+  arm.tip_link = tip->name;
+  arm.tcp_link = tcp_node ? tree.link(reader, *tcp_node)->name : arm.tip_link;
 
   // The base must be rigidly attached to the root.
   for (auto l = base; l->getParent(); l = l->getParent())
     if (l->parent_joint->type != urdf::Joint::FIXED)
-      fail(reader.file, base_node, where + ".base_link",
-           "link '" + arm.base_link + "' moves with joint '" + l->parent_joint->name + "' of " +
-               tree.file + "; a base must be fixed to the root");
+      reader.fail(base_node.line, base_node.path, "a link fixed to the root of " + tree.file,
+                  inQuotes(arm.base_link) + " (it moves with joint " +
+                      inQuotes(l->parent_joint->name) + ")");
   arm.base_pose = tree.world_pose.at(arm.base_link);
 
   // Chain joints, base to tip.
   std::vector<urdf::JointConstSharedPtr> chain;
   for (auto l = tip; l != base; l = l->getParent()) {
     if (!l->getParent())
-      fail(reader.file, tip_node, where + ".tip_link",
-           "link '" + arm.tip_link + "' is not below base link '" + arm.base_link + "' in " +
-               tree.file);
+      reader.fail(tip_node.line, tip_node.path,
+                  "a link below base link " + inQuotes(arm.base_link) + " in " + tree.file,
+                  inQuotes(arm.tip_link));
     chain.push_back(l->parent_joint);
   }
   std::reverse(chain.begin(), chain.end());
+  std::optional<double> max_acceleration;
+  if (const Value* a = Reader::optional(f, "max_acceleration"))
+    max_acceleration = reader.positive(*a, "a positive number (rad/s^2)");
   std::map<std::string, int> joint_of_child;  // child link of a chain joint -> joint index
   std::vector<std::string> joint_children;    // joint index -> its child link
   std::string previous_frame = arm.base_link;
@@ -263,36 +210,39 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
     if (joint->type == urdf::Joint::FIXED) continue;
     if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS)
       throw Error(tree.file + ": joint '" + joint->name + "' of arm " + arm_name +
-                  ": only revolute, continuous and fixed joints are supported");
+                  ": expected a revolute, continuous or fixed joint, got another type");
     robot::ArmJoint j;
     j.name = joint->name;
     j.origin =
         tree.world_pose.at(previous_frame).inverse() * tree.world_pose.at(joint->child_link_name);
     j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
-    if (j.axis.norm() < 1e-12) throw Error(tree.file + ": joint '" + joint->name + "': zero axis");
+    if (!(j.axis.norm() >= 1e-12) || !j.axis.allFinite())
+      throw Error(tree.file + ": joint '" + joint->name +
+                  "': expected a finite non-zero axis, got " + std::to_string(j.axis.x()) + " " +
+                  std::to_string(j.axis.y()) + " " + std::to_string(j.axis.z()));
     j.axis.normalize();
     if (joint->type == urdf::Joint::REVOLUTE && joint->limits) {
       j.limits.lower = joint->limits->lower;
       j.limits.upper = joint->limits->upper;
+      if (!std::isfinite(j.limits.lower) || !std::isfinite(j.limits.upper) ||
+          j.limits.lower > j.limits.upper)
+        throw Error(tree.file + ": joint '" + joint->name +
+                    "': expected finite limits with lower <= upper, got [" +
+                    std::to_string(j.limits.lower) + ", " + std::to_string(j.limits.upper) + "]");
     }
-    if (joint->limits && joint->limits->velocity > 0)
+    if (joint->limits && joint->limits->velocity > 0 && std::isfinite(joint->limits->velocity))
       j.limits.max_velocity = joint->limits->velocity;
-    if (node["max_acceleration"]) {
-      const double a = reader.number(node["max_acceleration"], where + ".max_acceleration");
-      if (a <= 0)
-        fail(reader.file, node["max_acceleration"], where + ".max_acceleration",
-             "expected a positive number");
-      j.limits.max_acceleration = a;
-    }
+    if (max_acceleration) j.limits.max_acceleration = *max_acceleration;
     joint_of_child[joint->child_link_name] = arm.dof();
     joint_children.push_back(joint->child_link_name);
     arm.joints.push_back(j);
     previous_frame = joint->child_link_name;
   }
   if (arm.dof() == 0 || arm.dof() > robot::kMaxArmDof)
-    fail(reader.file, node, where,
-         "the chain from '" + arm.base_link + "' to '" + arm.tip_link + "' has " +
-             std::to_string(arm.dof()) + " revolute joints");
+    reader.fail(node.line, node.path,
+                "a chain of 1 to " + std::to_string(robot::kMaxArmDof) + " revolute joints from " +
+                    inQuotes(arm.base_link) + " to " + inQuotes(arm.tip_link),
+                std::to_string(arm.dof()));
 
   // Links: the base, then everything below it (depth first), each with its governing joint.
   struct Pending {
@@ -321,31 +271,34 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
   arm.tip = arm.linkIndex(arm.tip_link);
   const int tcp = arm.linkIndex(arm.tcp_link);
   if (tcp < 0 || arm.links[static_cast<std::size_t>(tcp)].joint !=
-                     arm.links[static_cast<std::size_t>(arm.tip)].joint)
-    fail(reader.file, node["tcp_link"] ? node["tcp_link"] : node, where + ".tcp_link",
-         "link '" + arm.tcp_link + "' is not rigidly attached to tip link '" + arm.tip_link + "'");
+                     arm.links[static_cast<std::size_t>(arm.tip)].joint) {
+    const Value& at = tcp_node ? *tcp_node : node;
+    reader.fail(at.line, tcp_node ? at.path : at.path + ".tcp_link",
+                "a link rigidly attached to tip link " + inQuotes(arm.tip_link),
+                inQuotes(arm.tcp_link));
+  }
   arm.tip_to_tcp = tree.world_pose.at(arm.tip_link).inverse() * tree.world_pose.at(arm.tcp_link);
 
   // Hand preshapes: the bodies of one link exist only while the hand is open, another's only
   // while it is closed. Both links must move with the hand.
-  if (const YAML::Node pre = node["hand_preshapes"]) {
-    const std::string key = where + ".hand_preshapes";
-    if (!pre.IsMap())
-      fail(reader.file, pre, key, "expected {open: LINK, closed: LINK}, got " + describe(pre));
-    reader.allowOnly(pre, key, {"open", "closed"});
+  if (const Value* pre = Reader::optional(f, "hand_preshapes")) {
+    const Fields pf = reader.fields(*pre, {"open", "closed"}, "hand preshapes");
     const int tip_joint = arm.links[static_cast<std::size_t>(arm.tip)].joint;
     std::array<int, 2> links{};
     const std::array<const char*, 2> names{"open", "closed"};
     for (std::size_t k = 0; k < 2; ++k) {
-      const YAML::Node n = reader.required(pre, key, names[k]);
-      const std::string link = reader.string(n, key + "." + names[k]);
+      const Value& n = reader.required(pf, *pre, names[k], "a link name");
+      const std::string link = reader.string(n, "a link name");
       links[k] = arm.linkIndex(link);
       if (links[k] < 0 || arm.links[static_cast<std::size_t>(links[k])].joint != tip_joint)
-        fail(reader.file, n, key + "." + names[k],
-             "link '" + link + "' is not a link of arm " + arm_name +
-                 " rigidly attached to tip link '" + arm.tip_link + "'");
+        reader.fail(
+            n.line, n.path,
+            "a link of arm " + arm_name + " rigidly attached to tip link " + inQuotes(arm.tip_link),
+            inQuotes(link));
     }
-    if (links[0] == links[1]) fail(reader.file, pre, key, "open and closed name the same link");
+    if (links[0] == links[1])
+      reader.fail(pre->line, pre->path, "two different links (open, closed)",
+                  inQuotes(arm.links[static_cast<std::size_t>(links[0])].name) + " twice");
     for (auto& body : arm.bodies) {
       if (body.link == links[0]) body.preshape = robot::HandPreshape::Open;
       if (body.link == links[1]) body.preshape = robot::HandPreshape::Closed;
@@ -354,19 +307,21 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
 
   // Home and drop.
   auto configuration = [&](const char* key) {
-    const YAML::Node n = reader.required(node, where, key);
-    const std::vector<double> values = reader.numbers(n, where + "." + key);
-    if (static_cast<int>(values.size()) != arm.dof())
-      fail(reader.file, n, where + "." + key,
-           "expected " + std::to_string(arm.dof()) + " joint values, got " +
-               std::to_string(values.size()));
-    JointVector q = Eigen::Map<const Eigen::VectorXd>(values.data(), arm.dof());
+    const Value& n = reader.required(f, node, key, "a list of joint values (rad)");
+    const std::vector<Value> items = reader.list(n, "a list of joint values (rad)");
+    if (static_cast<int>(items.size()) != arm.dof())
+      reader.fail(n, std::to_string(arm.dof()) + " joint values");
+    JointVector q(arm.dof());
     for (int j = 0; j < arm.dof(); ++j) {
-      const auto& lim = arm.joints[static_cast<std::size_t>(j)].limits;
-      if (q[j] < lim.lower - 1e-9 || q[j] > lim.upper + 1e-9)
-        fail(reader.file, n, where + "." + key,
-             "joint '" + arm.joints[static_cast<std::size_t>(j)].name + "' value " +
-                 std::to_string(q[j]) + " outside its limits");
+      const Value& item = items[static_cast<std::size_t>(j)];
+      q[j] = reader.number(item);
+      const auto& joint = arm.joints[static_cast<std::size_t>(j)];
+      if (q[j] < joint.limits.lower - 1e-9 || q[j] > joint.limits.upper + 1e-9)
+        reader.fail(item.line, item.path,
+                    "a value within joint " + inQuotes(joint.name) + "'s limits [" +
+                        std::to_string(joint.limits.lower) + ", " +
+                        std::to_string(joint.limits.upper) + "]",
+                    inQuotes(item.node.Scalar()) + " (outside its limits)");
     }
     return q;
   };
@@ -375,13 +330,11 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
 
   // Self-collision pairs.
   std::set<std::pair<std::string, std::string>> excluded;
-  if (node["self_collision_exclusions"]) {
-    const std::string key = where + ".self_collision_exclusions";
-    for (const auto& [a, b] : reader.namePairs(node["self_collision_exclusions"], key)) {
-      for (const auto& name : {a, b})
-        if (arm.linkIndex(name) < 0)
-          fail(reader.file, node["self_collision_exclusions"], key,
-               "link '" + name + "' is not a link of arm " + arm_name);
+  if (const Value* ex = Reader::optional(f, "self_collision_exclusions")) {
+    for (const auto& pair : reader.namePairs(*ex)) {
+      for (const Value* v : {&pair.first, &pair.second})
+        if (arm.linkIndex(v->node.Scalar()) < 0) reader.fail(*v, "a link of arm " + arm_name);
+      const std::string a = pair.first.node.Scalar(), b = pair.second.node.Scalar();
       excluded.insert({a, b});
       excluded.insert({b, a});
       arm.self_collision_exclusions.emplace_back(a, b);
@@ -402,75 +355,119 @@ ArmModel loadArm(const std::string& arm_name, const YAML::Node& node, const Read
       arm.self_pairs.emplace_back(a, b);
     }
   }
-  arm.has_ur_kinematics =
-      node["ur_kinematics"] && reader.boolean(node["ur_kinematics"], where + ".ur_kinematics");
+  if (const Value* ur = Reader::optional(f, "ur_kinematics"))
+    arm.has_ur_kinematics = reader.boolean(*ur);
   if (arm.has_ur_kinematics) arm.ur = urParameters(arm, tree.file);
   return arm;
 }
 
+/// How deep the elements of XML `text` nest (comments, declarations and CDATA skipped).
+int xmlDepth(const std::string& text) {
+  int depth = 0, max_depth = 0;
+  auto skipTo = [&](std::size_t from, const char* end) {
+    const std::size_t at = text.find(end, from);
+    return at == std::string::npos ? text.size() : at + std::char_traits<char>::length(end);
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    if (text[i] != '<') {
+      ++i;
+    } else if (text.compare(i, 4, "<!--") == 0) {
+      i = skipTo(i + 4, "-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipTo(i + 9, "]]>");
+    } else if (text.compare(i, 2, "<?") == 0 || text.compare(i, 2, "<!") == 0) {
+      i = skipTo(i + 2, ">");
+    } else if (text.compare(i, 2, "</") == 0) {
+      --depth;
+      i = skipTo(i + 2, ">");
+    } else {
+      const std::size_t end = skipTo(i + 1, ">");
+      if (end < 2 || text[end - 2] != '/') max_depth = std::max(max_depth, ++depth);
+      i = end;
+    }
+  }
+  return max_depth;
+}
+
+/// The URDF `text` (`file` names it), at most kMaxUrdfLinks links nested at most kMaxUrdfDepth.
+UrdfTree readUrdf(const std::string& text, const std::string& file, const Reader& reader,
+                  const Value& urdf_node) {
+  UrdfTree tree;
+  tree.file = file;
+  // Count the links before urdfdom builds them: its tree building is not linear in them.
+  std::size_t links = 0;
+  for (std::size_t at = text.find("<link"); at != std::string::npos;
+       at = text.find("<link", at + 5))
+    if (at + 5 < text.size() && !std::isalnum(static_cast<unsigned char>(text[at + 5])) &&
+        text[at + 5] != '_' && ++links > kMaxUrdfLinks)
+      reader.fail(urdf_node.line, urdf_node.path,
+                  "a URDF of at most " + std::to_string(kMaxUrdfLinks) + " links", "more");
+  if (xmlDepth(text) > kMaxUrdfDepth)
+    reader.fail(urdf_node.line, urdf_node.path,
+                "a URDF nested at most " + std::to_string(kMaxUrdfDepth) + " deep",
+                "deeper nesting");
+  // urdfdom logs its own errors through console_bridge; Duet reports one line of its own.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  tree.model = urdf::parseURDF(text);
+  if (!tree.model || !tree.model->getRoot())
+    reader.fail(urdf_node.line, urdf_node.path, "a valid URDF",
+                inQuotes(file) + " (urdfdom rejects it)");
+  tree.computePoses();
+  return tree;
+}
+
 }  // namespace
 
-robot::RobotModel loadRobot(const std::string& name_or_path) {
-  std::string file = name_or_path;
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       endsWith(name_or_path, ".yaml") || endsWith(name_or_path, ".yml");
-  if (!is_path) file = resolveDataPath("robots/" + name_or_path + ".yaml");
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec))
-    throw Error(file + ": robot description not found" +
-                (is_path ? std::string() : " (robot '" + name_or_path + "')"));
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": bad YAML: " + e.msg);
-  }
-  Reader reader{file};
-  if (!root.IsMap()) fail(file, root, "(top level)", "expected a map, got " + describe(root));
-  reader.allowOnly(root, "", {"name", "urdf", "table_link", "lift_height", "roadmap_size", "arms"});
+robot::RobotModel parseRobot(const std::string& text, const std::string& source,
+                             const std::optional<std::string>& urdf_text) {
+  const std::string file = source.empty() ? "<robot>" : source;
+  const Reader reader(file);
+  const Value root = reader.document(text, kMaxRobotBytes, "a robot description", "urdf, arms");
+  const Fields f =
+      reader.fields(root, {"name", "urdf", "table_link", "lift_height", "roadmap_size", "arms"},
+                    "a robot description");
 
   RobotModel model;
   model.source = file;
-  model.name = root["name"] ? reader.string(root["name"], "name") : fs::path(file).stem().string();
-  if (root["lift_height"]) {
-    model.lift_height = reader.number(root["lift_height"], "lift_height");
-    if (model.lift_height < 0)
-      fail(file, root["lift_height"], "lift_height", "expected a number >= 0 (m)");
+  const Value* name = Reader::optional(f, "name");
+  model.name = name ? reader.string(*name, "a name (a string)") : fs::path(file).stem().string();
+  if (const Value* lift = Reader::optional(f, "lift_height")) {
+    model.lift_height = reader.number(*lift, "a number >= 0 (m)");
+    if (model.lift_height < 0) reader.fail(*lift, "a number >= 0 (m)");
   }
-
-  if (root["roadmap_size"]) {
-    const double n = reader.number(root["roadmap_size"], "roadmap_size");
-    if (!(n >= 1 && n <= 100000 && n == std::floor(n)))
-      fail(file, root["roadmap_size"], "roadmap_size", "expected a whole number in [1, 100000]");
+  if (const Value* size = Reader::optional(f, "roadmap_size")) {
+    const std::string what = "a whole number in [1, 100000]";
+    const double n = reader.number(*size, what);
+    if (!(n >= 1 && n <= 100000 && n == std::floor(n))) reader.fail(*size, what);
     model.roadmap_size = static_cast<int>(n);
   }
 
-  const YAML::Node urdf_node = reader.required(root, "", "urdf");
-  fs::path urdf_path = reader.string(urdf_node, "urdf");
+  const Value& urdf_node = reader.required(f, root, "urdf", "a URDF file name");
+  fs::path urdf_path = reader.string(urdf_node, "a URDF file name");
   if (urdf_path.is_relative()) urdf_path = fs::path(file).parent_path() / urdf_path;
-  UrdfTree tree;
-  tree.file = urdf_path.string();
-  if (!fs::is_regular_file(urdf_path, ec))
-    fail(file, urdf_node, "urdf", "file '" + tree.file + "' does not exist");
-  // urdfdom logs its own errors through console_bridge; Duet reports one line of its own.
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  tree.model = urdf::parseURDFFile(tree.file);
-  if (!tree.model || !tree.model->getRoot())
-    fail(file, urdf_node, "urdf", "'" + tree.file + "' is not a valid URDF");
-  tree.computePoses(tree.model->getRoot(), Pose::Identity());
+  std::string urdf;
+  if (urdf_text) {
+    urdf = *urdf_text;
+  } else {
+    std::error_code ec;
+    if (!fs::is_regular_file(urdf_path, ec))
+      reader.fail(urdf_node.line, urdf_node.path, "an existing URDF file",
+                  inQuotes(urdf_path.string()) + " (no such file)");
+    urdf = detail::readTextFile(urdf_path.string(), kMaxRobotBytes, "a URDF file");
+  }
+  const UrdfTree tree = readUrdf(urdf, urdf_path.string(), reader, urdf_node);
 
-  const YAML::Node arms = reader.required(root, "", "arms");
-  if (!arms.IsMap())
-    fail(file, arms, "arms", "expected a map with R1 and R2, got " + describe(arms));
-  reader.allowOnly(arms, "arms", {"R1", "R2"});
+  const Value& arms = reader.required(f, root, "arms", "the arms (a map with keys R1, R2)");
+  const Fields arm_fields = reader.fields(arms, {"R1", "R2"}, "the arms");
   std::set<std::string> arm_links;
   for (int i = 0; i < kNumArms; ++i) {
-    const std::string name = armName(i);
-    const YAML::Node arm_node = reader.required(arms, "arms", name);
-    model.arms[static_cast<std::size_t>(i)] = loadArm(name, arm_node, reader, tree);
+    const std::string arm_name = armName(i);
+    const Value& arm_node = reader.required(arm_fields, arms, arm_name, "an arm");
+    model.arms[static_cast<std::size_t>(i)] = loadArm(arm_name, arm_node, reader, tree);
     for (const auto& l : model.arms[static_cast<std::size_t>(i)].links) {
       if (!arm_links.insert(l.name).second)
-        fail(file, arm_node, "arms." + name, "link '" + l.name + "' belongs to both arms");
+        reader.fail(arm_node.line, arm_node.path, "an arm with links of its own",
+                    "link " + inQuotes(l.name) + " of both arms");
     }
   }
 
@@ -492,20 +489,18 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
   // Cell exclusions: base link bodies vs the link the base is mounted on, plus listed pairs.
   for (int i = 0; i < kNumArms; ++i) {
     ArmModel& arm = model.arms[static_cast<std::size_t>(i)];
-    const YAML::Node arm_node = arms[arm.name];
+    const Fields af = reader.fields(*Reader::optional(arm_fields, arm.name), {}, "an arm");
     std::vector<std::pair<std::string, std::string>> pairs;
     const auto base = tree.model->getLink(arm.base_link);
     if (base->getParent()) pairs.emplace_back(arm.base_link, base->getParent()->name);
-    if (arm_node["cell_exclusions"]) {
-      const std::string key = "arms." + arm.name + ".cell_exclusions";
-      for (const auto& pair : reader.namePairs(arm_node["cell_exclusions"], key)) {
-        if (arm.linkIndex(pair.first) < 0)
-          fail(file, arm_node["cell_exclusions"], key,
-               "link '" + pair.first + "' is not a link of arm " + arm.name);
-        if (!tree.model->getLink(pair.second) || arm_links.count(pair.second))
-          fail(file, arm_node["cell_exclusions"], key,
-               "link '" + pair.second + "' is not a cell link");
-        pairs.push_back(pair);
+    if (const Value* ex = Reader::optional(af, "cell_exclusions")) {
+      for (const auto& [arm_link, cell_link] : reader.namePairs(*ex)) {
+        if (arm.linkIndex(arm_link.node.Scalar()) < 0)
+          reader.fail(arm_link, "a link of arm " + arm.name);
+        if (!tree.model->getLink(cell_link.node.Scalar()) ||
+            arm_links.count(cell_link.node.Scalar()))
+          reader.fail(cell_link, "a cell link (a link of " + tree.file + " no arm moves)");
+        pairs.emplace_back(arm_link.node.Scalar(), cell_link.node.Scalar());
       }
     }
     for (const auto& [arm_link, cell_link] : pairs) {
@@ -519,16 +514,15 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
   }
 
   // Table: the box of `table_link`, top at z = 0.
-  if (root["table_link"]) {
-    const std::string name = reader.string(root["table_link"], "table_link");
+  if (const Value* table = Reader::optional(f, "table_link")) {
+    const std::string name = reader.string(*table, "a cell link with a box");
     const auto found = cell_bodies_of_link.find(name);
     const robot::CollisionBody* box = nullptr;
     if (found != cell_bodies_of_link.end())
       for (int c : found->second)
         if (model.cell_bodies[static_cast<std::size_t>(c)].shape.type == ShapeType::Box)
           box = &model.cell_bodies[static_cast<std::size_t>(c)];
-    if (!box)
-      fail(file, root["table_link"], "table_link", "'" + name + "' is not a cell link with a box");
+    if (!box) reader.fail(*table, "a cell link with a box");
     const Eigen::Vector3d half = 0.5 * box->shape.dims;
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
     for (int k = 0; k < 8; ++k) {
@@ -538,12 +532,22 @@ robot::RobotModel loadRobot(const std::string& name_or_path) {
       lo = lo.cwiseMin(w);
       hi = hi.cwiseMax(w);
     }
-    if (std::abs(hi.z()) > 1e-9)
-      fail(file, root["table_link"], "table_link",
-           "the table's top is at z = " + std::to_string(hi.z()) + ", expected 0");
+    if (!(std::abs(hi.z()) <= 1e-9))
+      reader.fail(table->line, table->path, "a table whose top is at z = 0",
+                  "its top at z = " + std::to_string(hi.z()));
     model.table = {lo.x(), hi.x(), lo.y(), hi.y(), hi.z() - lo.z()};
   }
   return model;
+}
+
+robot::RobotModel loadRobot(const std::string& name_or_path) {
+  std::string file = name_or_path;
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       endsWith(name_or_path, ".yaml") || endsWith(name_or_path, ".yml");
+  if (!is_path) file = resolveDataPath("robots/" + name_or_path + ".yaml");
+  const std::string what =
+      "a robot description file" + (is_path ? std::string() : " (robot '" + name_or_path + "')");
+  return parseRobot(detail::readTextFile(file, kMaxRobotBytes, what), file);
 }
 
 }  // namespace duet::io

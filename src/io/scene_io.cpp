@@ -1,9 +1,5 @@
 #include "duet/io/scene_io.hpp"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -24,127 +20,20 @@
 
 #include "duet/core/error.hpp"
 #include "duet/robot/kinematics.hpp"
+#include "yaml_reader.hpp"
 
 namespace duet::io {
 namespace {
 
-// ---------------------------------------------------------------------------------------------
-// Messages
+using detail::inQuotes;
+using detail::join;
+using detail::lineOf;
+using detail::shortText;
+using detail::Value;
 
-/// Printable, shortened form of a scalar's text for messages.
-std::string shortText(const std::string& text) {
-  constexpr std::size_t kMax = 40;
-  std::string out;
-  for (std::size_t i = 0; i < text.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x20 || c == 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (text.size() > kMax) out += "...";
-  return out;
-}
-
-std::string inQuotes(const std::string& text) { return "'" + shortText(text) + "'"; }
-
-/// What a node is, for the "got ..." half of a message.
-std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined()) return "nothing";
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "nothing (null)";
-    case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? "the string " + inQuotes(node.Scalar()) : inQuotes(node.Scalar());
-    case YAML::NodeType::Sequence:
-      return "a list of " + std::to_string(node.size()) + (node.size() == 1 ? " item" : " items");
-    case YAML::NodeType::Map:
-      return "a map";
-    default:
-      return "nothing";
-  }
-}
-
-int lineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 1; }
-
-std::string join(const std::vector<std::string>& items, std::size_t max_items = 8) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
-  if (items.size() > max_items) out += ", ...";
-  return out;
-}
-
-/// A value in the document: the node, where it is (line) and how to name it (key path).
-struct Value {
-  YAML::Node node;
-  int line = 1;
-  std::string path;
-};
-
-class Parser {
+class Parser : public detail::YamlReader {
  public:
-  explicit Parser(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(int line, const std::string& path, const std::string& expected,
-                         const std::string& got) const {
-    std::string message = source_ + ":" + std::to_string(line) + ": ";
-    if (!path.empty()) message += path + ": ";
-    throw Error(message + "expected " + expected + ", got " + got);
-  }
-  [[noreturn]] void fail(const Value& v, const std::string& expected) const {
-    fail(v.line, v.path, expected, describe(v.node));
-  }
-
-  /// The entries of map `v`, checked against `allowed` (no unknown, no duplicate keys).
-  std::map<std::string, Value> fields(const Value& v, const std::vector<std::string>& allowed,
-                                      const std::string& what) const {
-    if (!v.node.IsMap()) fail(v, what + " (a map with keys " + join(allowed, 99) + ")");
-    std::map<std::string, Value> out;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-      const YAML::Node& key = it->first;
-      const int key_line = lineOf(key.Mark());
-      if (!key.IsScalar())
-        fail(key_line, v.path, "a key name (one of " + join(allowed, 99) + ")", describe(key));
-      const std::string name = key.Scalar();
-      const std::string path = (v.path.empty() ? "" : v.path + ".") + shortText(name);
-      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-        fail(key_line, path, "a key of " + what + " (" + join(allowed, 99) + ")",
-             "unknown key " + inQuotes(name));
-      if (out.count(name))
-        fail(key_line, path, "each key once",
-             "a second " + inQuotes(name) + " (first at line " + std::to_string(out[name].line) +
-                 ")");
-      const YAML::Node& value = it->second;
-      // A null value (`key:`) is marked at the next token; name the key's line instead.
-      const int line = value.IsNull() || value.Mark().line < 0 ? key_line : lineOf(value.Mark());
-      out[name] = Value{value, line, path};
-    }
-    return out;
-  }
-
-  /// The required field `name` of a map parsed by fields().
-  const Value& required(const std::map<std::string, Value>& f, const Value& map,
-                        const std::string& name, const std::string& what) const {
-    auto it = f.find(name);
-    if (it == f.end())
-      fail(map.line, map.path.empty() ? name : map.path + "." + name, what,
-           "nothing (missing key)");
-    return it->second;
-  }
-
-  const Value* optional(const std::map<std::string, Value>& f, const std::string& name) const {
-    auto it = f.find(name);
-    return it == f.end() ? nullptr : &it->second;
-  }
-
-  std::string string(const Value& v, const std::string& what) const {
-    if (!v.node.IsScalar() || v.node.Scalar().empty()) fail(v, what);
-    return v.node.Scalar();
-  }
+  using YamlReader::YamlReader;
 
   std::string id(const Value& v) const {
     const std::string what = "an id (letters, digits, '_', '-', '.')";
@@ -153,31 +42,6 @@ class Parser {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
         fail(v, what);
     return s;
-  }
-
-  double number(const Value& v, const std::string& what = "a number") const {
-    if (!v.node.IsScalar() || v.node.Tag() == "!") fail(v, what);
-    const std::string& text = v.node.Scalar();
-    std::string lower;
-    for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    for (const char* special : {".nan", ".inf", "+.inf", "-.inf"})
-      if (lower == special) fail(v.line, v.path, "a finite " + what.substr(2), text);
-    const char* begin = text.data();
-    const char* end = begin + text.size();
-    if (begin != end && *begin == '+') ++begin;
-    double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc::result_out_of_range)
-      fail(v.line, v.path, "a finite " + what.substr(2), text);
-    if (ec != std::errc() || ptr != end || begin == end) fail(v, what);
-    if (!std::isfinite(value)) fail(v.line, v.path, "a finite " + what.substr(2), text);
-    return value;
-  }
-
-  double positive(const Value& v, const std::string& what = "a positive number (m)") const {
-    const double value = number(v, what);
-    if (!(value > 0.0)) fail(v.line, v.path, what, v.node.Scalar());
-    return value;
   }
 
   Eigen::Vector3d vec3(const Value& v, const std::string& what, bool must_be_positive) const {
@@ -190,27 +54,6 @@ class Parser {
       out[static_cast<int>(i)] = must_be_positive ? positive(e) : number(e);
     }
     return out;
-  }
-
-  std::vector<Value> list(const Value& v, const std::string& what) const {
-    if (!v.node.IsSequence()) fail(v, what);
-    std::vector<Value> out;
-    std::size_t i = 0;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it, ++i) {
-      const YAML::Node item = *it;
-      const int line = item.IsNull() || item.Mark().line < 0 ? v.line : lineOf(item.Mark());
-      out.push_back(Value{item, line, v.path + "[" + std::to_string(i) + "]"});
-    }
-    return out;
-  }
-
-  std::uint64_t unsignedInteger(const Value& v, const std::string& what) const {
-    if (!v.node.IsScalar() || v.node.Tag() == "!") fail(v, what);
-    const std::string& text = v.node.Scalar();
-    std::uint64_t value = 0;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) fail(v, what);
-    return value;
   }
 
   Pose pose(const std::map<std::string, Value>& f, const Value& map) const {
@@ -264,13 +107,12 @@ class Parser {
     return o;
   }
 
-  scene::Scene scene(const YAML::Node& root) const {
+  scene::Scene scene(const Value& top) const {
     static const std::vector<std::string> keys = {"name",  "robot",   "seed",  "objects",
                                                   "fixed", "targets", "assign"};
-    const Value top{root, lineOf(root.Mark()), ""};
     const auto f = fields(top, keys, "a scene");
     scene::Scene s;
-    s.source = source_;
+    s.source = source();
     s.name = string(required(f, top, "name", "a name"), "a name (a string)");
     s.robot = string(required(f, top, "robot", "a robot (dual_ur5 or a path)"),
                      "a robot name or path (a string)");
@@ -361,30 +203,6 @@ class Parser {
     }
     return s;
   }
-
- private:
-  std::string source_;
-};
-
-/// Records where each document starts; ignores everything else.
-class DocumentStarts : public YAML::EventHandler {
- public:
-  explicit DocumentStarts(std::vector<YAML::Mark>& starts) : starts_(starts) {}
-  void OnDocumentStart(const YAML::Mark& mark) override { starts_.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-
- private:
-  std::vector<YAML::Mark>& starts_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -550,65 +368,17 @@ std::string objectLine(const scene::Object& o) {
 
 scene::Scene parseScene(const std::string& text, const std::string& source_name) {
   const Parser parser(source_name);
-  if (text.size() > kMaxSceneBytes)
-    parser.fail(1, "", "a scene of at most " + std::to_string(kMaxSceneBytes >> 20) + " MB",
-                std::to_string(text.size()) + " bytes");
-  YAML::Node root;
-  std::vector<YAML::Mark> starts;
-  try {
-    root = YAML::Load(text);
-    // Count the documents with a bounded number of parser calls: YAML::LoadAll loops forever
-    // (allocating) on a stray ',' because yaml-cpp 0.7 then returns an empty document without
-    // consuming anything.
-    std::istringstream stream(text);
-    YAML::Parser events(stream);
-    DocumentStarts handler(starts);
-    for (int i = 0; i < 2 && events.HandleNextDocument(handler); ++i) {
-    }
-  } catch (const YAML::DeepRecursion& e) {
-    parser.fail(lineOf(e.mark), "", "YAML nested at most " + std::to_string(e.depth()) + " deep",
-                "deeper nesting");
-  } catch (const YAML::Exception& e) {
-    parser.fail(lineOf(e.mark), "", "valid YAML", e.msg);
-  }
-  if (starts.size() >= 2 && starts[1].pos == starts[0].pos) {
-    const auto pos = static_cast<std::size_t>(std::max(starts[0].pos, 0));
-    parser.fail(lineOf(starts[0]), "", "valid YAML",
-                "an unexpected " + inQuotes(text.substr(pos, 1)));
-  }
-  if (starts.size() >= 2) parser.fail(lineOf(starts[1]), "", "one YAML document", "more than one");
-  if (root.IsNull())
-    parser.fail(1, "", "a scene (a YAML map with keys name, robot, objects, targets)",
-                "an empty document");
+  const detail::Value root =
+      parser.document(text, kMaxSceneBytes, "a scene", "name, robot, objects, targets");
   try {
     return parser.scene(root);
   } catch (const YAML::Exception& e) {
-    parser.fail(lineOf(e.mark), "", "a readable scene", e.msg);
+    parser.fail(detail::lineOf(e.mark), "", "a readable scene", e.msg);
   }
 }
 
 scene::Scene loadScene(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status))
-    throw Error(path + ": expected a scene file, got " +
-                (ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "no such file"));
-  if (fs::is_directory(status)) throw Error(path + ": expected a scene file, got a directory");
-  if (!fs::is_regular_file(status))
-    throw Error(path + ": expected a regular scene file, got a special file");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw Error(path + ": expected a readable scene file, got " + ec.message());
-  if (size > kMaxSceneBytes)
-    throw Error(path + ":1: expected a scene of at most " + std::to_string(kMaxSceneBytes >> 20) +
-                " MB, got " + std::to_string(size) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw Error(path + ": expected a readable scene file, got permission denied or I/O error");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path + ": expected a readable scene file, got an I/O error");
-  return parseScene(text.str(), path);
+  return parseScene(detail::readTextFile(path, kMaxSceneBytes, "a scene file"), path);
 }
 
 void checkSceneGeometry(const scene::Scene& scene, const robot::RobotModel& robot) {

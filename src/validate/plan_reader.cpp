@@ -1,6 +1,7 @@
 // The validator's own plan JSON reader (it shares no code with io::planToJson).
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -158,6 +159,10 @@ void checkNesting(const std::string& text, const std::string& source) {
 }  // namespace
 
 ReplayPlan parsePlanJson(const std::string& text, const std::string& source) {
+  DUET_THROW_UNLESS(text.size() <= kMaxPlanBytes, source + ":1: expected a plan of at most " +
+                                                      std::to_string(kMaxPlanBytes >> 20) +
+                                                      " MB, got " + std::to_string(text.size()) +
+                                                      " bytes");
   checkNesting(text, source);
   json root;
   try {
@@ -174,6 +179,12 @@ ReplayPlan readPlanJson(const std::string& path_or_text) {
     if (c == '{') return parsePlanJson(path_or_text, "<text>");
     break;
   }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path_or_text, ec);
+  DUET_THROW_UNLESS(ec || size <= kMaxPlanBytes, path_or_text +
+                                                     ":1: expected a plan file of at most " +
+                                                     std::to_string(kMaxPlanBytes >> 20) +
+                                                     " MB, got " + std::to_string(size) + " bytes");
   std::ifstream in(path_or_text, std::ios::binary);
   DUET_THROW_UNLESS(in, path_or_text + ": cannot open the plan file");
   std::ostringstream text;

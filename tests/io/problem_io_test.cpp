@@ -84,7 +84,8 @@ TEST(ProblemIo, MalformedInputNamesFileLineAndKey) {
   };
   const std::vector<Case> cases = {
       {"targets: [O1]\n" + ok_paths + "extra: 1\n",
-       "p.yaml:4: key 'extra': expected one of the keys"},
+       "p.yaml:4: key 'extra': expected a key of an abstract problem (name, description, robots, "
+       "targets, assign, paths), got unknown key 'extra'"},
       {ok_paths, "p.yaml:1: key 'targets': expected a list of target objects, got nothing"},
       {"targets: [O1]\n", "p.yaml:1: key 'paths': expected a map"},
       {"targets: [O9]\n" + ok_paths,

@@ -127,7 +127,7 @@ TEST(ParseScene, DesignExampleWithItsMissingO2Added) {
 TEST(ParseScene, DesignExampleVerbatimNamesTheUndefinedTarget) {
   EXPECT_EQ(loadErrorOf(kTestScenes + "design_example_verbatim.yaml"),
             kTestScenes +
-                "design_example_verbatim.yaml:11: targets[1]: expected the id of a removable "
+                "design_example_verbatim.yaml:11: key 'targets[1]': expected the id of a removable "
                 "object (one of O1, O3), got unknown id 'O2'");
 }
 
@@ -152,206 +152,231 @@ TEST(ParseScene, BlockStyleWithLineNumbers) {
 
 TEST(SceneErrors, UnknownKeys) {
   EXPECT_EQ(errorOf(kValid + "colour: red\n"),
-            "t.yaml:8: colour: expected a key of a scene (name, robot, seed, objects, fixed, "
+            "t.yaml:8: key 'colour': expected a key of a scene (name, robot, seed, objects, fixed, "
             "targets, assign), got unknown key 'colour'");
-  EXPECT_EQ(errorOf(withObject(1,
-                               "  - {id: O2, shape: cylinder, radius: 0.03, height: 0.15, "
-                               "xyz: [0.5, 0, 0.075], mass: 1}")),
-            "t.yaml:5: objects[1].mass: expected a key of an object (id, shape, radius, height, "
-            "size, xyz, rpy, grasps), got unknown key 'mass'");
+  EXPECT_EQ(
+      errorOf(withObject(1,
+                         "  - {id: O2, shape: cylinder, radius: 0.03, height: 0.15, "
+                         "xyz: [0.5, 0, 0.075], mass: 1}")),
+      "t.yaml:5: key 'objects[1].mass': expected a key of an object (id, shape, radius, height, "
+      "size, xyz, rpy, grasps), got unknown key 'mass'");
   EXPECT_EQ(errorOf(withObject(2,
                                "  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, 0], "
                                "grasps: [{xyz: [0, 0, 0], ypr: [0, 0, 0]}]}")),
-            "t.yaml:6: objects[2].grasps[0].ypr: expected a key of a grasp (xyz, rpy), got "
+            "t.yaml:6: key 'objects[2].grasps[0].ypr': expected a key of a grasp (xyz, rpy), got "
             "unknown key 'ypr'");
-  EXPECT_EQ(errorOf(withObject(2,
-                               "  - {id: O3, shape: box, size: [1, 1, 1], radius: 0.1, "
-                               "xyz: [0, 0, 0]}")),
-            "t.yaml:6: objects[2].radius: expected size [x, y, z] for a box, got key 'radius'");
+  EXPECT_EQ(
+      errorOf(withObject(2,
+                         "  - {id: O3, shape: box, size: [1, 1, 1], radius: 0.1, "
+                         "xyz: [0, 0, 0]}")),
+      "t.yaml:6: key 'objects[2].radius': expected size [x, y, z] for a box, got key 'radius'");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15, size: [1, 1, 1], "
                                            "xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].size: expected radius and height for a cylinder, got key "
+            "t.yaml:4: key 'objects[0].size': expected radius and height for a cylinder, got key "
             "'size'");
 }
 
 TEST(SceneErrors, MessagesStayOnOneLine) {
   EXPECT_EQ(errorOf(kValid + "\"co\\nlour\": 1\n"),
-            "t.yaml:8: co\\x0alour: expected a key of a scene (name, robot, seed, objects, "
+            "t.yaml:8: key 'co\\x0alour': expected a key of a scene (name, robot, seed, objects, "
             "fixed, targets, assign), got unknown key 'co\\x0alour'");
-  EXPECT_EQ(errorOf(kValid + "assign: {\"O\\n1\": R1}\n"),
-            "t.yaml:8: assign.O\\x0a1: expected an id (letters, digits, '_', '-', '.'), got the "
-            "string 'O\\x0a1'");
+  EXPECT_EQ(
+      errorOf(kValid + "assign: {\"O\\n1\": R1}\n"),
+      "t.yaml:8: key 'assign.O\\x0a1': expected an id (letters, digits, '_', '-', '.'), got the "
+      "string 'O\\x0a1'");
 }
 
 TEST(SceneErrors, DuplicateKeys) {
-  EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, radius: 0.04, height: 0.15, "
-                                           "xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected each key once, got a second 'radius' (first "
-            "at line 4)");
+  EXPECT_EQ(
+      errorOf(withObject(0, cylinder("radius: 0.03, radius: 0.04, height: 0.15, "
+                                     "xyz: [0, 0, 0]"))),
+      "t.yaml:4: key 'objects[0].radius': expected each key once, got a second 'radius' (first "
+      "at line 4)");
   EXPECT_EQ(errorOf("name: a\n" + kValid),
-            "t.yaml:2: name: expected each key once, got a second 'name' (first at line 1)");
+            "t.yaml:2: key 'name': expected each key once, got a second 'name' (first at line 1)");
 }
 
 TEST(SceneErrors, WrongTypes) {
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: abc, height: 0.15, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected a positive number (m), got 'abc'");
-  EXPECT_EQ(errorOf(withObject(0, cylinder("radius: \"0.03\", height: 0.15, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected a positive number (m), got the string '0.03'");
-  EXPECT_EQ(errorOf(withObject(0, cylinder("radius: [0.03], height: 0.15, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected a positive number (m), got a list of 1 item");
-  EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15, xyz: [0.5, 0.1]"))),
-            "t.yaml:4: objects[0].xyz: expected a position [x, y, z] (m), got a list of 2 items");
+            "t.yaml:4: key 'objects[0].radius': expected a positive number (m), got 'abc'");
+  EXPECT_EQ(
+      errorOf(withObject(0, cylinder("radius: \"0.03\", height: 0.15, xyz: [0, 0, 0]"))),
+      "t.yaml:4: key 'objects[0].radius': expected a positive number (m), got the string '0.03'");
+  EXPECT_EQ(
+      errorOf(withObject(0, cylinder("radius: [0.03], height: 0.15, xyz: [0, 0, 0]"))),
+      "t.yaml:4: key 'objects[0].radius': expected a positive number (m), got a list of 1 item");
+  EXPECT_EQ(
+      errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15, xyz: [0.5, 0.1]"))),
+      "t.yaml:4: key 'objects[0].xyz': expected a position [x, y, z] (m), got a list of 2 items");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15, xyz: {x: 1}"))),
-            "t.yaml:4: objects[0].xyz: expected a position [x, y, z] (m), got a map");
+            "t.yaml:4: key 'objects[0].xyz': expected a position [x, y, z] (m), got a map");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15, xyz: [0.5, 1O, 0]"))),
-            "t.yaml:4: objects[0].xyz[1]: expected a number, got '1O'");
+            "t.yaml:4: key 'objects[0].xyz[1]': expected a number, got '1O'");
   EXPECT_EQ(errorOf(withObject(0, "  - {id: O1, shape: sphere, radius: 0.03, xyz: [0, 0, 0]}")),
-            "t.yaml:4: objects[0].shape: expected a shape (cylinder or box), got 'sphere'");
+            "t.yaml:4: key 'objects[0].shape': expected a shape (cylinder or box), got 'sphere'");
   EXPECT_EQ(errorOf(withObject(0, "  - {id: [O1], shape: cylinder}")),
-            "t.yaml:4: objects[0].id: expected an id (letters, digits, '_', '-', '.'), got a "
+            "t.yaml:4: key 'objects[0].id': expected an id (letters, digits, '_', '-', '.'), got a "
             "list of 1 item");
-  EXPECT_EQ(errorOf(withObject(0, "  - {id: O 1, shape: cylinder}")),
-            "t.yaml:4: objects[0].id: expected an id (letters, digits, '_', '-', '.'), got 'O 1'");
+  EXPECT_EQ(
+      errorOf(withObject(0, "  - {id: O 1, shape: cylinder}")),
+      "t.yaml:4: key 'objects[0].id': expected an id (letters, digits, '_', '-', '.'), got 'O 1'");
   EXPECT_EQ(errorOf(withObject(0, "  - O1")),
-            "t.yaml:4: objects[0]: expected an object (a map with keys id, shape, radius, "
+            "t.yaml:4: key 'objects[0]': expected an object (a map with keys id, shape, radius, "
             "height, size, xyz, rpy, grasps), got 'O1'");
   EXPECT_EQ(errorOf(kHeader + "objects: {O1: 1}\ntargets: [O1]\n"),
-            "t.yaml:3: objects: expected a list of removable objects, got a map");
+            "t.yaml:3: key 'objects': expected a list of removable objects, got a map");
   EXPECT_EQ(errorOf(kHeader + "objects:\ntargets: [O1]\n"),
-            "t.yaml:3: objects: expected a list of removable objects, got nothing (null)");
+            "t.yaml:3: key 'objects': expected a list of removable objects, got nothing (null)");
   EXPECT_EQ(errorOf("name: [a]\nrobot: dual_ur5\n"),
-            "t.yaml:1: name: expected a name (a string), got a list of 1 item");
+            "t.yaml:1: key 'name': expected a name (a string), got a list of 1 item");
   EXPECT_EQ(errorOf(kValid + "seed: -1\n"),
-            "t.yaml:8: seed: expected an unsigned 64-bit integer, got '-1'");
+            "t.yaml:8: key 'seed': expected an unsigned 64-bit integer, got '-1'");
   EXPECT_EQ(errorOf(kValid + "seed: 1.5\n"),
-            "t.yaml:8: seed: expected an unsigned 64-bit integer, got '1.5'");
-  EXPECT_EQ(errorOf(kValid + "seed: 18446744073709551616\n"),
-            "t.yaml:8: seed: expected an unsigned 64-bit integer, got '18446744073709551616'");
+            "t.yaml:8: key 'seed': expected an unsigned 64-bit integer, got '1.5'");
+  EXPECT_EQ(
+      errorOf(kValid + "seed: 18446744073709551616\n"),
+      "t.yaml:8: key 'seed': expected an unsigned 64-bit integer, got '18446744073709551616'");
   EXPECT_EQ(parseScene(kValid + "seed: 18446744073709551615\n", "t.yaml").seed,
             18446744073709551615u);
   EXPECT_EQ(errorOf(kValid + "fixed: 3\n"),
-            "t.yaml:8: fixed: expected a list of fixed objects, got '3'");
+            "t.yaml:8: key 'fixed': expected a list of fixed objects, got '3'");
   EXPECT_EQ(errorOf(withObject(2,
                                "  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, 0], "
                                "grasps: {xyz: [0, 0, 0]}}")),
-            "t.yaml:6: objects[2].grasps: expected a list of grasps {xyz, rpy}, got a map");
+            "t.yaml:6: key 'objects[2].grasps': expected a list of grasps {xyz, rpy}, got a map");
 }
 
 TEST(SceneErrors, MissingRequiredKeys) {
-  EXPECT_EQ(errorOf(withObject(0, cylinder("height: 0.15, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected a positive number (m), got nothing (missing "
-            "key)");
-  EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15"))),
-            "t.yaml:4: objects[0].xyz: expected a position [x, y, z] (m), got nothing (missing "
-            "key)");
-  EXPECT_EQ(errorOf(withObject(2, "  - {id: O3, shape: box, xyz: [0, 0, 0]}")),
-            "t.yaml:6: objects[2].size: expected a size [x, y, z] (m), got nothing (missing key)");
+  EXPECT_EQ(
+      errorOf(withObject(0, cylinder("height: 0.15, xyz: [0, 0, 0]"))),
+      "t.yaml:4: key 'objects[0].radius': expected a positive number (m), got nothing (missing "
+      "key)");
+  EXPECT_EQ(
+      errorOf(withObject(0, cylinder("radius: 0.03, height: 0.15"))),
+      "t.yaml:4: key 'objects[0].xyz': expected a position [x, y, z] (m), got nothing (missing "
+      "key)");
+  EXPECT_EQ(
+      errorOf(withObject(2, "  - {id: O3, shape: box, xyz: [0, 0, 0]}")),
+      "t.yaml:6: key 'objects[2].size': expected a size [x, y, z] (m), got nothing (missing key)");
   EXPECT_EQ(errorOf(withObject(0, "  - {shape: box}")),
-            "t.yaml:4: objects[0].id: expected an id, got nothing (missing key)");
-  EXPECT_EQ(errorOf(withObject(2,
-                               "  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, 0], "
-                               "grasps: [{rpy: [0, 0, 0]}]}")),
-            "t.yaml:6: objects[2].grasps[0].xyz: expected a position [x, y, z] (m), got nothing "
-            "(missing key)");
-  EXPECT_EQ(errorOf(kHeader + "objects:\n" + kO1 + kO2),
-            "t.yaml:1: targets: expected a list of 1 or 2 target ids, got nothing (missing key)");
+            "t.yaml:4: key 'objects[0].id': expected an id, got nothing (missing key)");
+  EXPECT_EQ(
+      errorOf(withObject(2,
+                         "  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, 0], "
+                         "grasps: [{rpy: [0, 0, 0]}]}")),
+      "t.yaml:6: key 'objects[2].grasps[0].xyz': expected a position [x, y, z] (m), got nothing "
+      "(missing key)");
+  EXPECT_EQ(
+      errorOf(kHeader + "objects:\n" + kO1 + kO2),
+      "t.yaml:1: key 'targets': expected a list of 1 or 2 target ids, got nothing (missing key)");
   EXPECT_EQ(errorOf("robot: dual_ur5\nobjects: []\ntargets: []\n"),
-            "t.yaml:1: name: expected a name, got nothing (missing key)");
-  EXPECT_EQ(errorOf("name: t\nobjects: []\ntargets: []\n"),
-            "t.yaml:1: robot: expected a robot (dual_ur5 or a path), got nothing (missing key)");
-  EXPECT_EQ(errorOf(kHeader + "targets: [O1]\n"),
-            "t.yaml:1: objects: expected a list of removable objects, got nothing (missing key)");
+            "t.yaml:1: key 'name': expected a name, got nothing (missing key)");
+  EXPECT_EQ(
+      errorOf("name: t\nobjects: []\ntargets: []\n"),
+      "t.yaml:1: key 'robot': expected a robot (dual_ur5 or a path), got nothing (missing key)");
+  EXPECT_EQ(
+      errorOf(kHeader + "targets: [O1]\n"),
+      "t.yaml:1: key 'objects': expected a list of removable objects, got nothing (missing key)");
   EXPECT_EQ(errorOf("name: t\nrobot:\nobjects: []\n"),
-            "t.yaml:2: robot: expected a robot name or path (a string), got nothing (null)");
+            "t.yaml:2: key 'robot': expected a robot name or path (a string), got nothing (null)");
 }
 
 TEST(SceneErrors, NanAndInfinity) {
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: .nan, height: 0.15, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected a finite positive number (m), got .nan");
+            "t.yaml:4: key 'objects[0].radius': expected a finite positive number (m), got .nan");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: .inf, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].height: expected a finite positive number (m), got .inf");
+            "t.yaml:4: key 'objects[0].height': expected a finite positive number (m), got .inf");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.1, xyz: [-.Inf, 0, 0]"))),
-            "t.yaml:4: objects[0].xyz[0]: expected a finite number, got -.Inf");
+            "t.yaml:4: key 'objects[0].xyz[0]': expected a finite number, got -.Inf");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.1, xyz: [0, .NaN, 0]"))),
-            "t.yaml:4: objects[0].xyz[1]: expected a finite number, got .NaN");
+            "t.yaml:4: key 'objects[0].xyz[1]': expected a finite number, got .NaN");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.1, xyz: [0, 0, nan]"))),
-            "t.yaml:4: objects[0].xyz[2]: expected a finite number, got nan");
+            "t.yaml:4: key 'objects[0].xyz[2]': expected a finite number, got nan");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: 0.1, xyz: [0, 0, 1e999]"))),
-            "t.yaml:4: objects[0].xyz[2]: expected a finite number, got 1e999");
+            "t.yaml:4: key 'objects[0].xyz[2]': expected a finite number, got 1e999");
   EXPECT_EQ(errorOf(withObject(2,
                                "  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, 0], "
                                "rpy: [0, 0, +.inf]}")),
-            "t.yaml:6: objects[2].rpy[2]: expected a finite number, got +.inf");
+            "t.yaml:6: key 'objects[2].rpy[2]': expected a finite number, got +.inf");
 }
 
 TEST(SceneErrors, NonPositiveSizes) {
   EXPECT_EQ(loadErrorOf(kTestScenes + "bad_radius.yaml"),
             kTestScenes +
-                "bad_radius.yaml:5: objects[1].radius: expected a positive number (m), "
+                "bad_radius.yaml:5: key 'objects[1].radius': expected a positive number (m), "
                 "got -0.03");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0, height: 0.15, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].radius: expected a positive number (m), got 0");
+            "t.yaml:4: key 'objects[0].radius': expected a positive number (m), got 0");
   EXPECT_EQ(errorOf(withObject(0, cylinder("radius: 0.03, height: -0.0, xyz: [0, 0, 0]"))),
-            "t.yaml:4: objects[0].height: expected a positive number (m), got -0.0");
+            "t.yaml:4: key 'objects[0].height': expected a positive number (m), got -0.0");
   EXPECT_EQ(errorOf(withObject(2,
                                "  - {id: O3, shape: box, size: [0.05, 0, 0.1], "
                                "xyz: [0, 0, 0]}")),
-            "t.yaml:6: objects[2].size[1]: expected a positive number (m), got 0");
+            "t.yaml:6: key 'objects[2].size[1]': expected a positive number (m), got 0");
 }
 
 TEST(SceneErrors, DuplicateIds) {
-  EXPECT_EQ(errorOf(withObject(1,
-                               "  - {id: O1, shape: cylinder, radius: 0.03, height: 0.15, "
-                               "xyz: [0.5, 0, 0.075]}")),
-            "t.yaml:5: objects[1].id: expected an id not used before, got 'O1' (also objects[0], "
-            "line 4)");
-  EXPECT_EQ(errorOf(kValid + "fixed:\n  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, "
-                             "0]}\n"),
-            "t.yaml:9: fixed[0].id: expected an id not used before, got 'O3' (also objects[2], "
-            "line 6)");
+  EXPECT_EQ(
+      errorOf(withObject(1,
+                         "  - {id: O1, shape: cylinder, radius: 0.03, height: 0.15, "
+                         "xyz: [0.5, 0, 0.075]}")),
+      "t.yaml:5: key 'objects[1].id': expected an id not used before, got 'O1' (also objects[0], "
+      "line 4)");
+  EXPECT_EQ(
+      errorOf(kValid + "fixed:\n  - {id: O3, shape: box, size: [1, 1, 1], xyz: [0, 0, "
+                       "0]}\n"),
+      "t.yaml:9: key 'fixed[0].id': expected an id not used before, got 'O3' (also objects[2], "
+      "line 6)");
 }
 
 TEST(SceneErrors, Targets) {
   const std::string objects = kHeader + "objects:\n" + kO1 + kO2 + kO3 +
                               "fixed:\n  - {id: post, shape: box, size: [1, 1, 1], "
                               "xyz: [0, 0, 0]}\n";  // lines 7, 8
-  EXPECT_EQ(errorOf(objects + "targets: [O1, O9]\n"),
-            "t.yaml:9: targets[1]: expected the id of a removable object (one of O1, O2, O3), "
-            "got unknown id 'O9'");
-  EXPECT_EQ(errorOf(objects + "targets: [post]\n"),
-            "t.yaml:9: targets[0]: expected the id of a removable object, got 'post' (a fixed "
-            "object)");
+  EXPECT_EQ(
+      errorOf(objects + "targets: [O1, O9]\n"),
+      "t.yaml:9: key 'targets[1]': expected the id of a removable object (one of O1, O2, O3), "
+      "got unknown id 'O9'");
+  EXPECT_EQ(
+      errorOf(objects + "targets: [post]\n"),
+      "t.yaml:9: key 'targets[0]': expected the id of a removable object, got 'post' (a fixed "
+      "object)");
   EXPECT_EQ(errorOf(objects + "targets: [O1, O2, O3]\n"),
-            "t.yaml:9: targets: expected at most 2 targets (one per arm), got 3");
+            "t.yaml:9: key 'targets': expected at most 2 targets (one per arm), got 3");
   EXPECT_EQ(errorOf(objects + "targets: []\n"),
-            "t.yaml:9: targets: expected a list of 1 or 2 target ids, got a list of 0 items");
+            "t.yaml:9: key 'targets': expected a list of 1 or 2 target ids, got a list of 0 items");
   EXPECT_EQ(errorOf(objects + "targets: O1\n"),
-            "t.yaml:9: targets: expected a list of 1 or 2 target ids, got 'O1'");
+            "t.yaml:9: key 'targets': expected a list of 1 or 2 target ids, got 'O1'");
   EXPECT_EQ(errorOf(objects + "targets: [O2, O2]\n"),
-            "t.yaml:9: targets[1]: expected each target once, got 'O2' twice");
-  EXPECT_EQ(errorOf(objects + "targets:\n  - O1\n  - {id: O2}\n"),
-            "t.yaml:11: targets[1]: expected an id (letters, digits, '_', '-', '.'), got a map");
+            "t.yaml:9: key 'targets[1]': expected each target once, got 'O2' twice");
+  EXPECT_EQ(
+      errorOf(objects + "targets:\n  - O1\n  - {id: O2}\n"),
+      "t.yaml:11: key 'targets[1]': expected an id (letters, digits, '_', '-', '.'), got a map");
   EXPECT_EQ(parseScene(objects + "targets: [O3]\n", "t.yaml").targets, std::vector<ObjectId>{2});
 }
 
 TEST(SceneErrors, Assign) {
   const std::string base = kValid;  // targets O1, O2 on line 7
-  EXPECT_EQ(errorOf(base + "assign: {O9: R1}\n"),
-            "t.yaml:8: assign.O9: expected a target id (one of O1, O2) (one of O1, O2, O3), got "
-            "unknown id 'O9'");
-  EXPECT_EQ(errorOf(base + "assign: {O3: R1}\n"),
-            "t.yaml:8: assign.O3: expected a target id (one of O1, O2), got 'O3' (not a target)");
+  EXPECT_EQ(
+      errorOf(base + "assign: {O9: R1}\n"),
+      "t.yaml:8: key 'assign.O9': expected a target id (one of O1, O2) (one of O1, O2, O3), got "
+      "unknown id 'O9'");
+  EXPECT_EQ(
+      errorOf(base + "assign: {O3: R1}\n"),
+      "t.yaml:8: key 'assign.O3': expected a target id (one of O1, O2), got 'O3' (not a target)");
   EXPECT_EQ(errorOf(base + "assign: {O1: R3}\n"),
-            "t.yaml:8: assign.O1: expected an arm (R1 or R2), got 'R3'");
+            "t.yaml:8: key 'assign.O1': expected an arm (R1 or R2), got 'R3'");
   EXPECT_EQ(errorOf(base + "assign: {O1: }\n"),
-            "t.yaml:8: assign.O1: expected an arm (R1 or R2), got nothing (null)");
-  EXPECT_EQ(errorOf(base + "assign:\n  O1: R2\n  O2: R2\n"),
-            "t.yaml:10: assign.O2: expected an arm other than R2 (it already grasps O1; an arm "
-            "grasps at most one target), got 'R2'");
+            "t.yaml:8: key 'assign.O1': expected an arm (R1 or R2), got nothing (null)");
+  EXPECT_EQ(
+      errorOf(base + "assign:\n  O1: R2\n  O2: R2\n"),
+      "t.yaml:10: key 'assign.O2': expected an arm other than R2 (it already grasps O1; an arm "
+      "grasps at most one target), got 'R2'");
   EXPECT_EQ(errorOf(base + "assign:\n  O1: R2\n  O1: R1\n"),
-            "t.yaml:10: assign.O1: expected each target once, got a second 'O1'");
-  EXPECT_EQ(errorOf(base + "assign: [O1, R1]\n"),
-            "t.yaml:8: assign: expected a map target -> arm (R1 or R2), got a list of 2 items");
+            "t.yaml:10: key 'assign.O1': expected each target once, got a second 'O1'");
+  EXPECT_EQ(
+      errorOf(base + "assign: [O1, R1]\n"),
+      "t.yaml:8: key 'assign': expected a map target -> arm (R1 or R2), got a list of 2 items");
   const scene::Scene s = parseScene(base + "assign: {O2: R1, O1: R2}\n", "t.yaml");
   EXPECT_EQ(s.assign.at(1), 0);
   EXPECT_EQ(s.assign.at(0), 1);
@@ -362,7 +387,7 @@ TEST(SceneErrors, TooManyObjects) {
   for (std::size_t i = 0; i <= kMaxObjects; ++i)
     text += "  - {id: O" + std::to_string(i) + ", shape: box, size: [1, 1, 1], xyz: [0, 0, 0]}\n";
   EXPECT_EQ(errorOf(text + "targets: [O1]\n"),
-            "t.yaml:4: objects: expected at most 128 removable objects, got 129");
+            "t.yaml:4: key 'objects': expected at most 128 removable objects, got 129");
 }
 
 TEST(SceneErrors, EmptyAndNonYaml) {
@@ -432,7 +457,7 @@ TEST(SceneErrors, HugeInputIsRefusedBeforeParsing) {
   }
   std::filesystem::resize_file(path, std::uintmax_t{1} << 30);  // sparse, 1 GiB
   EXPECT_EQ(loadErrorOf(path),
-            path + ":1: expected a scene of at most 16 MB, got 1073741824 bytes");
+            path + ":1: expected a scene file of at most 16 MB, got 1073741824 bytes");
   std::filesystem::remove(path);
 }
 
@@ -454,10 +479,11 @@ TEST(SceneErrors, AliasesResolveToTheAnchoredNode) {
   EXPECT_DOUBLE_EQ(s.objects[1].shape.dims.x(), 0.03);
   EXPECT_TRUE(s.objects[1].pose.translation().isApprox(Eigen::Vector3d(0.5, 0, 0.075)));
   // An alias of a whole object repeats its id.
-  EXPECT_EQ(errorOf(kHeader + "objects:\n  - &o {id: O1, shape: box, size: [1, 1, 1], xyz: [0, "
-                              "0, 0]}\n  - *o\ntargets: [O1]\n"),
-            "t.yaml:4: objects[1].id: expected an id not used before, got 'O1' (also objects[0], "
-            "line 4)");
+  EXPECT_EQ(
+      errorOf(kHeader + "objects:\n  - &o {id: O1, shape: box, size: [1, 1, 1], xyz: [0, "
+                        "0, 0]}\n  - *o\ntargets: [O1]\n"),
+      "t.yaml:4: key 'objects[1].id': expected an id not used before, got 'O1' (also objects[0], "
+      "line 4)");
 }
 
 /// Random byte-level mutations of a valid scene: each either parses or throws duet::Error.

@@ -80,7 +80,7 @@ TEST(RobotIo, PlanarDualLoads) {
   }
   EXPECT_NEAR(model.table.x_min, 0.1, 1e-12);
   EXPECT_NEAR(model.table.y_max, 0.6, 1e-12);
-  EXPECT_EQ(model.roadmap_size, 800);                  // its plane is crowded
+  EXPECT_EQ(model.roadmap_size, 800);                // its plane is crowded
   EXPECT_EQ(loadRobot("dual_ur5").roadmap_size, 0);  // the planner's default
 }
 
@@ -94,47 +94,58 @@ TEST(RobotIo, Errors) {
   };
   fs::remove(fs::temp_directory_path() / "duet_robot_io_test" / "bad.urdf");
   expectError(writeFile("bad_urdf.yaml", "urdf: bad.urdf\narms: {}\n"), "bad_urdf.yaml:1",
-              "does not exist");
-  expectError("no_such_robot", "no_such_robot.yaml", "not found");
-  expectError("/tmp/does/not/exist.yaml", "/tmp/does/not/exist.yaml", "not found");
-  expectError(writeFile("bad_yaml.yaml", "arms: [1, 2\n"), "bad_yaml.yaml:", "bad YAML");
-  expectError(writeFile("not_map.yaml", "- 1\n- 2\n"), "not_map.yaml", "expected a map");
-  expectError(writeFile("no_urdf.yaml", "arms: {}\n"), "no_urdf.yaml:1", "key 'urdf': missing");
+              "key 'urdf': expected an existing URDF file, got");
+  expectError("no_such_robot", "no_such_robot.yaml",
+              "expected a robot description file (robot 'no_such_robot'), got no such file");
+  expectError("/tmp/does/not/exist.yaml", "/tmp/does/not/exist.yaml",
+              "expected a robot description file, got no such file");
+  expectError(writeFile("bad_yaml.yaml", "arms: [1, 2\n"),
+              "bad_yaml.yaml:", "expected valid YAML, got end of sequence flow not found");
+  expectError(writeFile("not_map.yaml", "- 1\n- 2\n"), "not_map.yaml:1",
+              "expected a robot description (a map with keys name, urdf, table_link, lift_height, "
+              "roadmap_size, arms), got a list of 2 items");
+  expectError(writeFile("no_urdf.yaml", "arms: {}\n"), "no_urdf.yaml:1",
+              "key 'urdf': expected a URDF file name, got nothing (missing key)");
   expectError(writeFile("missing_urdf.yaml", "urdf: nothere.urdf\narms: {}\n"),
-              "missing_urdf.yaml:1", "does not exist");
+              "missing_urdf.yaml:1", "key 'urdf': expected an existing URDF file, got");
   writeFile("bad.urdf", "<robot name='x'><link name='a'/><joint/></robot>");
   expectError(writeFile("bad_urdf.yaml", "urdf: bad.urdf\narms: {}\n"), "bad_urdf.yaml:1",
-              "not a valid URDF");
+              "key 'urdf': expected a valid URDF, got");
   expectError(writeFile("unknown_key.yaml", description("", "colour: red\n")), "unknown_key.yaml:2",
-              "key 'colour': unknown key");
+              "key 'colour': expected a key of a robot description (name, urdf, table_link, "
+              "lift_height, roadmap_size, arms), got unknown key 'colour'");
   expectError(writeFile("roadmap.yaml", description("", "roadmap_size: 2.5\n")), "roadmap.yaml:2",
-              "key 'roadmap_size': expected a whole number");
-  EXPECT_EQ(loadRobot(writeFile("roadmap_ok.yaml", description("", "roadmap_size: 450\n")))
-                .roadmap_size,
-            450);
+              "key 'roadmap_size': expected a whole number in [1, 100000], got '2.5'");
+  EXPECT_EQ(
+      loadRobot(writeFile("roadmap_ok.yaml", description("", "roadmap_size: 450\n"))).roadmap_size,
+      450);
   expectError(writeFile("unknown_link.yaml", description("    cell_exclusions: [[R1_base_link, "
                                                          "nope]]\n")),
               "unknown_link.yaml", "arms.R1.cell_exclusions");
   std::string d = description();
   d.replace(d.find("R1_flange"), 9, "R1_flang");
   expectError(writeFile("unknown_tip.yaml", d), "unknown_tip.yaml:5",
-              "key 'arms.R1.tip_link': link 'R1_flang' is not in");
+              "key 'arms.R1.tip_link': expected a link of");
   d = description();
   d.replace(d.find("R1_flange"), 9, "R2_flange");
-  expectError(writeFile("wrong_chain.yaml", d), "wrong_chain.yaml:5", "is not below base link");
+  expectError(writeFile("wrong_chain.yaml", d), "wrong_chain.yaml:5",
+              "key 'arms.R1.tip_link': expected a link below base link 'R1_base_link' in");
   d = description();
   d.replace(d.find("home: [0, -1.5, 0, -1.5, 0, 0]"), 30, "home: [0, -1.5, 0]");
   expectError(writeFile("short_home.yaml", d), "short_home.yaml:8",
-              "key 'arms.R1.home': expected 6 joint values, got 3");
+              "key 'arms.R1.home': expected 6 joint values, got a list of 3 items");
   d = description();
   d.replace(d.find("home: [0, -1.5, 0, -1.5, 0, 0]"), 30, "home: [0, -1.5, 4, -1.5, 0, 0]");
-  expectError(writeFile("home_limits.yaml", d), "home_limits.yaml:8", "outside its limits");
+  expectError(writeFile("home_limits.yaml", d), "home_limits.yaml:8",
+              "key 'arms.R1.home[2]': expected a value within joint 'R1_elbow_joint''s limits");
   d = description();
   d.replace(d.find("home: [0, -1.5, 0, -1.5, 0, 0]"), 30, "home: [0, x, 0, -1.5, 0, 0]");
-  expectError(writeFile("home_nan.yaml", d), "home_nan.yaml:8", "arms.R1.home[1]");
+  expectError(writeFile("home_nan.yaml", d), "home_nan.yaml:8",
+              "key 'arms.R1.home[1]': expected a number, got 'x'");
   d = description();
   d.replace(d.find("  R2:"), 5, "  R3:");
-  expectError(writeFile("r3.yaml", d), "r3.yaml", "key 'arms.R3': unknown key");
+  expectError(writeFile("r3.yaml", d), "r3.yaml",
+              "key 'arms.R3': expected a key of the arms (R1, R2), got unknown key 'R3'");
   // ur_kinematics on a chain that is not a UR arm.
   const std::string planar = resolveDataPath("robots/planar_dual.urdf");
   expectError(writeFile("planar_ur.yaml",
@@ -143,7 +154,8 @@ TEST(RobotIo, Errors) {
                             "ur_kinematics: true, home: [0, 0, 0], drop: [0, 0, 0]}\n"
                             "  R2: {base_link: R2_base_link, tip_link: R2_flange, home: [0, 0, "
                             "0], drop: [0, 0, 0]}\n"),
-              "planar_dual.urdf", "ur_kinematics is true but");
+              "planar_dual.urdf",
+              "arm R1: expected a chain in the UR standard-DH layout (ur_kinematics is true), got");
 }
 
 }  // namespace

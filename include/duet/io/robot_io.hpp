@@ -1,10 +1,20 @@
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 
 #include "duet/robot/robot_model.hpp"
 
 namespace duet::io {
+
+/// Robot description and URDF files (and texts) larger than this are refused before parsing.
+inline constexpr std::size_t kMaxRobotBytes = std::size_t{16} << 20;
+/// URDFs with more links than this are refused before urdfdom builds their tree.
+inline constexpr std::size_t kMaxUrdfLinks = 1000;
+/// URDF elements nested deeper than this are refused before urdfdom's (recursive) XML parser
+/// sees them.
+inline constexpr int kMaxUrdfDepth = 64;
 
 /// Loads a dual-arm cell from a URDF plus a small YAML description of its two arm chains.
 ///
@@ -37,5 +47,11 @@ namespace duet::io {
 /// @throws duet::Error with one line naming the file (and line and key) on a missing file,
 /// bad YAML or URDF, unknown key or link, wrong sizes, or home/drop outside the limits.
 robot::RobotModel loadRobot(const std::string& name_or_path);
+
+/// loadRobot of a description's YAML `text`; `source` names it in messages and a relative
+/// `urdf:` is resolved against its directory. The URDF is read from the file `urdf:` names, or
+/// is `urdf_text` when given (in-memory robots, fuzzing). @throws duet::Error as loadRobot.
+robot::RobotModel parseRobot(const std::string& text, const std::string& source,
+                             const std::optional<std::string>& urdf_text = std::nullopt);
 
 }  // namespace duet::io

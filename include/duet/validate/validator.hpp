@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -42,6 +43,9 @@ struct ReplayPlan {
   std::vector<ReplayStep> steps;
   std::string source;  ///< file name (or "<text>") for messages
 };
+
+/// Plan files (and texts) larger than this are refused before parsing.
+inline constexpr std::size_t kMaxPlanBytes = std::size_t{64} << 20;
 
 /// Reads a plan JSON from a file, or from the text itself when `path_or_text` starts (after
 /// white space) with '{'. Keys beyond the contract are ignored.

@@ -1,0 +1,1 @@
+Hello, this is a text file and not a scene.
