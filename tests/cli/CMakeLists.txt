@@ -4,7 +4,14 @@ add_test(NAME cli.commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
 set_tests_properties(cli.commands PROPERTIES TIMEOUT 600)
 # Soak: a few dozen generated scenes (6 to 15 objects), both planners; every solved plan must
 # validate (scripts/soak.sh runs 1000).
-add_test(NAME cli.soak COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak.sh 24 "mcr rrtconnect" 101)
+# Under the sanitizers (several times slower) a quarter of the scenes: the same code paths in a
+# quarter of CI's time (docs/hardening.md).
+if(DUET_SANITIZE)
+  set(soak_scenes 6)
+else()
+  set(soak_scenes 24)
+endif()
+add_test(NAME cli.soak COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/soak.sh ${soak_scenes} "mcr rrtconnect" 101)
 set_tests_properties(cli.soak PROPERTIES TIMEOUT 900
   ENVIRONMENT "DUET=$<TARGET_FILE:duet_cli>;SOAK_DIR=${PROJECT_BINARY_DIR}/soak")
 add_test(NAME cli.experiments COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiments_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
