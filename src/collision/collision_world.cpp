@@ -961,7 +961,8 @@ CollisionWorld::CollisionWorld(const robot::RobotModel& robot, const scene::Scen
             group.lever[j] = std::max(group.lever[j], d.lever[i][j]);
         }
       }
-      for (const auto& [i, j] : d.self_pairs) {
+      for (const auto& pair : d.self_pairs) {
+        const int i = pair.first, j = pair.second;  // Clang 14 cannot capture bindings
         const int g = d.group_of[j];
         auto it = std::find_if(d.self_groups.begin(), d.self_groups.end(),
                                [&](const auto& sg) { return sg.i == i && sg.group == g; });

@@ -373,7 +373,7 @@ scene::Scene parseScene(const std::string& text, const std::string& source_name)
   try {
     return parser.scene(root);
   } catch (const YAML::Exception& e) {
-    parser.fail(detail::lineOf(e.mark), "", "a readable scene", e.msg);
+    parser.fail(detail::lineOf(e.mark), "", "a readable scene", detail::printable(e.msg));
   }
 }
 

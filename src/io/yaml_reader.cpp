@@ -106,10 +106,9 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes, const s
   return out;
 }
 
-std::string shortText(const std::string& text) {
-  constexpr std::size_t kMax = 40;
+std::string printable(const std::string& text, std::size_t max_chars) {
   std::string out;
-  for (std::size_t i = 0; i < text.size() && i < kMax; ++i) {
+  for (std::size_t i = 0; i < text.size() && i < max_chars; ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c < 0x20 || c == 0x7f) {
       static const char* hex = "0123456789abcdef";
@@ -120,9 +119,11 @@ std::string shortText(const std::string& text) {
       out += static_cast<char>(c);
     }
   }
-  if (text.size() > kMax) out += "...";
+  if (text.size() > max_chars) out += "...";
   return out;
 }
+
+std::string shortText(const std::string& text) { return printable(text, 40); }
 
 std::string inQuotes(const std::string& text) {
   std::string out(1, '\'');  // appended, not "'" + s + "'": GCC 12 warns there (-Wrestrict)
@@ -163,7 +164,7 @@ Value YamlReader::document(const std::string& text, std::size_t max_bytes, const
     fail(lineOf(e.mark), "", "YAML nested at most " + std::to_string(e.depth()) + " deep",
          "deeper nesting");
   } catch (const YAML::Exception& e) {
-    fail(lineOf(e.mark), "", "valid YAML", e.msg);
+    fail(lineOf(e.mark), "", "valid YAML", printable(e.msg));  // it may quote a raw '\n'
   }
   if (starts.size() >= 2 && starts[1].pos == starts[0].pos) {
     const auto pos = static_cast<std::size_t>(std::max(starts[0].pos, 0));

@@ -26,7 +26,9 @@ inline constexpr std::size_t kMaxYamlNodes = 200'000;
 /// special file, unreadable) or `<path>:1: expected <what> of at most N MB, got M bytes`.
 std::string readTextFile(const std::string& path, std::size_t max_bytes, const std::string& what);
 
-/// Printable form of a scalar for messages: control bytes as \xNN, cut after 40 characters.
+/// `text` with control bytes as \xNN, cut after `max_chars` characters ("..." then): one line.
+std::string printable(const std::string& text, std::size_t max_chars = 200);
+/// printable(text, 40): a scalar in a message.
 std::string shortText(const std::string& text);
 /// shortText in single quotes.
 std::string inQuotes(const std::string& text);
