@@ -13,9 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "duet/collision/collision_world.hpp"
-#include "duet/io/robot_io.hpp"
 #include "duet/io/scene_generator.hpp"
+#include "duet/io/world.hpp"
 #include "duet/planning/mcr_planner.hpp"
 #include "duet/planning/planner_factory.hpp"
 
@@ -41,13 +40,15 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   int scenes = 10;
-  planning::PlannerSettings base;  // mcr's roadmap settings can be overridden below
+  planning::PlannerSettings base;  // the overrides given below, else the world's settings
+  std::map<std::string, bool> given;
   int k_grasp = base.k_grasp_neighbors;
   bool shortcut = true;
   std::uint64_t seed0 = 1;
   std::vector<std::string> planners{"mcr", "rrtconnect"};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
+    given[key] = true;
     if (key == "--scenes") scenes = std::atoi(value.c_str());
     if (key == "--k-grasp") k_grasp = std::atoi(value.c_str());
     if (key == "--roadmap-size") base.roadmap_size = std::atoi(value.c_str());
@@ -66,7 +67,6 @@ int main(int argc, char** argv) {
       }
     }
   }
-  const robot::RobotModel robot = io::loadRobot("dual_ur5");
   std::map<std::string, std::vector<Sample>> samples;
   std::map<std::string, std::vector<double>> build_s;
   double roadmap_s = 0.0, roadmap_checks = 0.0;  // mcr: roadmap construction alone, summed
@@ -77,15 +77,20 @@ int main(int argc, char** argv) {
     io::GeneratorSettings gs;
     gs.num_objects = 7 + s % 3;
     gs.seed = seed0 + static_cast<std::uint64_t>(s);
-    scene::Scene scene = io::generateScene(gs);
+    const scene::Scene scene = io::generateScene(gs);
     for (const auto& name : planners) {
-      collision::CollisionWorld world(robot, scene);
-      planning::PlannerSettings ps = base;
-      ps.kind = planning::parsePlannerKind(name);
-      ps.seed = gs.seed;
+      const auto world = loadWorld(scene);
+      planning::PlannerSettings ps =
+          world->settings(PlanOptions{planning::parsePlannerKind(name), gs.seed}).planner;
+      if (given["--roadmap-size"]) ps.roadmap_size = base.roadmap_size;
+      if (given["--k"]) ps.k_neighbors = base.k_neighbors;
+      if (given["--range"]) ps.sample_half_range = base.sample_half_range;
+      if (given["--resolution"]) ps.resolution = base.resolution;
+      if (given["--roadmap-resolution"]) ps.roadmap_resolution = base.roadmap_resolution;
       ps.k_grasp_neighbors = k_grasp;
       if (name == "mcr") ps.shortcut = shortcut;
-      auto planner = planning::makeMotionPlanner(ps, world);
+      // No known grasps: prepare() below times the targets' grasp candidates too.
+      auto planner = planning::makeMotionPlanner(ps, *world->collision);
       // Per-scene preprocessing (mcr: roadmaps with labels, grasp candidates; rrtconnect: grasp
       // candidates), timed apart from the queries.
       const auto t0 = std::chrono::steady_clock::now();
@@ -122,8 +127,9 @@ int main(int argc, char** argv) {
   std::printf("\n%d scenes (7-9 cylinders, generateScene seeds %llu..), %zu queries per planner\n",
               scenes, static_cast<unsigned long long>(seed0),
               samples.empty() ? std::size_t{0} : samples.begin()->second.size());
-  std::printf("%-11s %8s %8s %10s %10s %10s %12s %10s %9s %9s %10s\n", "planner", "queries", "found",
-              "median_ms", "p90_ms", "mean_ms", "checks/query", "med_checks", "mean|SO|", "prep_s", "cert/query");
+  std::printf("%-11s %8s %8s %10s %10s %10s %12s %10s %9s %9s %10s\n", "planner", "queries",
+              "found", "median_ms", "p90_ms", "mean_ms", "checks/query", "med_checks", "mean|SO|",
+              "prep_s", "cert/query");
   for (const auto& name : planners) {
     const auto& v = samples[name];
     std::vector<double> t, sizes, checks_v;
@@ -141,10 +147,10 @@ int main(int argc, char** argv) {
     for (double x : sizes) mean_size += x / static_cast<double>(sizes.size());
     double build = 0.0;
     for (double b : build_s[name]) build += b / static_cast<double>(build_s[name].size());
-    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %10.0f %9.2f %9.3f %10.0f\n", name.c_str(),
-                v.size(), found, percentile(t, 0.5), percentile(t, 0.9), mean_t,
-                checks / static_cast<double>(v.size()), percentile(checks_v, 0.5), mean_size,
-                build, cert / static_cast<double>(v.size()));
+    std::printf("%-11s %8zu %8d %10.3f %10.3f %10.3f %12.0f %10.0f %9.2f %9.3f %10.0f\n",
+                name.c_str(), v.size(), found, percentile(t, 0.5), percentile(t, 0.9), mean_t,
+                checks / static_cast<double>(v.size()), percentile(checks_v, 0.5), mean_size, build,
+                cert / static_cast<double>(v.size()));
   }
   if (roadmaps > 0)
     std::printf("mcr roadmap construction (part of prep_s): %.1f ms and %.0f checks per arm\n",
@@ -170,9 +176,10 @@ int main(int argc, char** argv) {
         "\nqueries found by both: %d; mcr set <= rrtconnect set: %d (%.1f%%), strictly "
         "smaller: %d; found only by mcr: %d, only by rrtconnect: %d\n",
         both, mcr_le, both ? 100.0 * mcr_le / both : 0.0, mcr_smaller, only_mcr, only_rrt);
-    std::printf("on the queries found by both: %d removals by mcr, %d by rrtconnect (mean %.3f, %.3f)\n",
-                sum_mcr, sum_rrt, both ? static_cast<double>(sum_mcr) / both : 0.0,
-                both ? static_cast<double>(sum_rrt) / both : 0.0);
+    std::printf(
+        "on the queries found by both: %d removals by mcr, %d by rrtconnect (mean %.3f, %.3f)\n",
+        sum_mcr, sum_rrt, both ? static_cast<double>(sum_mcr) / both : 0.0,
+        both ? static_cast<double>(sum_rrt) / both : 0.0);
     const double ratio = percentile(
                              [&] {
                                std::vector<double> t;

@@ -13,8 +13,9 @@
 #include "duet/io/paths.hpp"
 #include "duet/io/scene_generator.hpp"
 #include "duet/io/scene_io.hpp"
+#include "duet/io/world.hpp"
+#include "duet/planning/planner_factory.hpp"
 #include "output.hpp"
-#include "pipeline.hpp"
 
 namespace duet::cli {
 namespace {
@@ -120,15 +121,16 @@ int runBench(const BenchOptions& options) {
     for (const auto& scene : c.scenes) {
       for (const auto& planner : options.planners) {
         for (int seed = 1; seed <= options.seeds; ++seed) {
-          auto run = loadGeometric(scene);
-          planGeometric(*run, PipelineOptions{planner, static_cast<std::uint64_t>(seed), false});
+          const auto world = loadWorld(scene);
+          const PlanRun run = planWorld(*world, PlanOptions{planning::parsePlannerKind(planner),
+                                                            static_cast<std::uint64_t>(seed)});
           Sample s;
-          s.solved = run->plan.status == task::PlanStatus::Solved;
-          s.removals = run->plan.removals();
-          s.steps = static_cast<int>(run->plan.steps.size());
-          s.makespan = run->timed ? run->timed->makespan : 0.0;
-          s.wall_s = run->wall_time_s;
-          s.arms = run->plan.stats;
+          s.solved = run.plan.status == task::PlanStatus::Solved;
+          s.removals = run.plan.removals();
+          s.steps = static_cast<int>(run.plan.steps.size());
+          s.makespan = run.timed ? run.timed->makespan : 0.0;
+          s.wall_s = run.wall_time_s;
+          s.arms = run.plan.stats;
           results[c.name][planner].push_back(s);
           progress.tick(c.name + " " + planner + " seed " + std::to_string(seed));
         }

@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "duet/core/error.hpp"
-#include "duet/grasp/grasps.hpp"
 #include "duet/io/graph_dot.hpp"
+#include "duet/io/joint_trajectory.hpp"
 #include "duet/io/plan_json.hpp"
 
 namespace duet::cli {
@@ -108,6 +108,14 @@ void writeOutputs(const PlanReport& report, const robot::RobotModel* robot,
         io::planToJson(report.plan, report.timed, report.object_names, robot, json_options);
     writeText(options.json_out, json.dump(2) + "\n");
   }
+  if (!options.trajectory_out.empty()) {
+    DUET_THROW_UNLESS(
+        robot, options.trajectory_out +
+                   ": --ros-trajectory: expected a geometric scene, got an abstract problem");
+    if (report.timed)  // a plan without a solution has no trajectory: nothing is written
+      writeText(options.trajectory_out,
+                io::jointTrajectoriesToJson(*report.timed, *robot).dump(2) + "\n");
+  }
   if (!options.dot_out.empty() || !options.svg_out.empty()) {
     const std::string dot = io::taskGraphToDot(report.plan, report.object_names);
     if (!options.dot_out.empty()) writeText(options.dot_out, dot);
@@ -119,41 +127,6 @@ int finish(const task::Plan& plan) {
   if (plan.status == task::PlanStatus::Solved) return kExitOk;
   std::cerr << "duet: no solution: " << plan.reason << "\n";
   return kExitNoSolution;
-}
-
-planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
-                                            const grasp::GraspSettings& settings,
-                                            std::map<ObjectId, std::string>* unreachable) {
-  planning::KnownGrasps known{settings, {}};
-  const auto& scene = world.scene();
-  for (ObjectId target : scene.targets) {
-    std::string why;
-    bool reachable = false;
-    for (int arm = 0; arm < kNumArms && !reachable; ++arm) {
-      const auto assigned = scene.assign.find(target);
-      if (assigned != scene.assign.end() && assigned->second != arm) continue;
-      std::vector<grasp::GraspReport> reports;
-      auto candidates = grasp::graspCandidates(world, arm, target, settings, &reports);
-      reachable = !candidates.empty();
-      known.candidates[{arm, target}] = std::move(candidates);
-      if (!reachable) {
-        // How many of the object's grasps failed for each reason, most frequent first.
-        std::map<std::string, int> counts;
-        for (const auto& r : reports) ++counts[r.reason.empty() ? "unreachable" : r.reason];
-        std::vector<std::pair<int, std::string>> order;
-        for (const auto& [reason, n] : counts) order.emplace_back(-n, reason);
-        std::sort(order.begin(), order.end());
-        std::string text = reports.empty() ? "no grasp" : "";
-        for (const auto& [n, reason] : order)
-          text += (text.empty() ? "" : ", ") + std::to_string(-n) + " " + reason;
-        why += (why.empty() ? "" : "; ") + armName(arm) + ": " + text;
-      }
-    }
-    if (!reachable && unreachable)
-      (*unreachable)[target] = scene.objects.at(target).id +
-                               ": unreachable: no arm has a reachable grasp (" + why + ")";
-  }
-  return known;
 }
 
 }  // namespace duet::cli

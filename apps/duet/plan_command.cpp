@@ -9,16 +9,17 @@
 #include "commands.hpp"
 #include "duet/core/error.hpp"
 #include "duet/io/problem_io.hpp"
+#include "duet/io/world.hpp"
+#include "duet/planning/planner_factory.hpp"
 #include "duet/task/abstract_oracle.hpp"
 #include "duet/task/task_planner.hpp"
 #include "output.hpp"
-#include "pipeline.hpp"
 #include "view_output.hpp"
 
 namespace duet::cli {
 namespace {
 
-struct PlanOptions {
+struct PlanCommandOptions {
   std::string file;
   std::string planner = "mcr";
   std::optional<std::uint64_t> seed;
@@ -28,11 +29,12 @@ struct PlanOptions {
   bool quiet = false;
 };
 
-int runPlan(const PlanOptions& options) {
+int runPlan(const PlanCommandOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (isAbstractProblemFile(options.file)) {
-    DUET_THROW_UNLESS(options.html_out.empty(),
-                      options.file + ": --html: expected a geometric scene, got an abstract problem");
+    DUET_THROW_UNLESS(
+        options.html_out.empty(),
+        options.file + ": --html: expected a geometric scene, got an abstract problem");
     const io::AbstractProblem problem = io::loadProblem(options.file);
     if (!problem.implicit.empty()) {
       std::string names;
@@ -54,22 +56,22 @@ int runPlan(const PlanOptions& options) {
     return finish(plan);
   }
 
-  auto loaded = loadGeometric(options.file);
-  GeometricRun& run = *loaded;
-  planGeometric(run, PipelineOptions{options.planner, options.seed, options.optimal});
-  PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, run.objectNames(),
+  const auto world = loadWorld(options.file);
+  const PlanRun run = planWorld(*world, PlanOptions{planning::parsePlannerKind(options.planner),
+                                                    options.seed, options.optimal});
+  PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, world->objectNames(),
                     secondsSince(t0)};
   std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
   if (!options.quiet) printPlan(table, report);
-  writeOutputs(report, &run.robot, options.output);
-  if (!options.html_out.empty()) writePlayerHtml(run, report, options.html_out);
+  writeOutputs(report, &world->robot, options.output);
+  if (!options.html_out.empty()) writePlayerHtml(*world, report, options.html_out);
   return finish(run.plan);
 }
 
 }  // namespace
 
 void addPlanCommand(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<PlanOptions>();
+  auto options = std::make_shared<PlanCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plan",
       "Plan a geometric scene or an abstract problem (exit 0 solved, 1 no solution, 2 bad input)");
@@ -79,6 +81,8 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
   cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");
+  cmd->add_option("--ros-trajectory", options->output.trajectory_out,
+                  "write each arm's whole trajectory as ROS JointTrajectory JSON (- for stdout)");
   cmd->add_option("--dot", options->output.dot_out, "write the task graph as Graphviz DOT");
   cmd->add_option("--svg", options->output.svg_out, "render the task graph as SVG");
   cmd->add_option("--html", options->html_out, "write the plan's HTML player (see duet view)");

@@ -4,8 +4,8 @@
 #include "commands.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
+#include "duet/io/world.hpp"
 #include "duet/validate/validator.hpp"
-#include "pipeline.hpp"
 
 namespace duet::cli {
 namespace {

@@ -7,11 +7,11 @@
 #include "duet/io/plan_json.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
+#include "duet/io/world.hpp"
 #include "duet/view/player_html.hpp"
 #include "duet/view/scene_svg.hpp"
 #include "duet/view/view_plan.hpp"
 #include "output.hpp"
-#include "pipeline.hpp"
 #include "view_output.hpp"
 
 namespace duet::cli {
@@ -75,13 +75,13 @@ int runRender(const ViewOptions& options) {
 
 }  // namespace
 
-void writePlayerHtml(const GeometricRun& run, const PlanReport& report, const std::string& out) {
+void writePlayerHtml(const World& world, const PlanReport& report, const std::string& out) {
   io::PlanJsonOptions json_options;
   json_options.include_wall_times = false;
   const auto json =
-      io::planToJson(report.plan, report.timed, report.object_names, &run.robot, json_options);
-  const view::ViewPlan plan = view::viewPlan(json, run.scene, run.robot, "plan");
-  writeText(out, view::playerHtml(run.robot, run.scene, &plan,
+      io::planToJson(report.plan, report.timed, report.object_names, &world.robot, json_options);
+  const view::ViewPlan plan = view::viewPlan(json, world.scene, world.robot, "plan");
+  writeText(out, view::playerHtml(world.robot, world.scene, &plan,
                                   graphSvg(report.plan, report.object_names)));
 }
 
