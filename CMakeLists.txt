@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DUET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DUET_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DUET_BUILD_PYTHON "Build the Python package duet (pybind11)" ON)
 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
@@ -49,6 +50,9 @@ add_dependencies(duet duet_rrtconnect)  # whatever links duet can plan with rrtc
 add_library(duet::duet ALIAS duet)
 
 add_subdirectory(apps/duet)
+if(DUET_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DUET_BUILD_TESTS)
   enable_testing()

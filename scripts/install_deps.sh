@@ -8,6 +8,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev graphviz
   python3-numpy python3-yaml python3-pytest
+  python3-dev pybind11-dev python3-jsonschema python3-matplotlib python3-dask python3-distributed
   libjs-three chromium
 )
 # Node.js runs the player's browser tests; a machine with its own Node.js (and npm) keeps it.

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "duet/io/world.hpp"
+
+namespace duet::python {
+
+/// A loaded scene as Python holds it: the World and the lock that lets one run at a time use its
+/// collision world (Python threads may share a Scene; different Scenes plan in parallel).
+struct PyScene {
+  std::unique_ptr<World> world;
+  std::mutex mutex;
+};
+using ScenePtr = std::shared_ptr<PyScene>;
+using RobotPtr = std::shared_ptr<robot::RobotModel>;
+
+/// A planning run and the scene it belongs to.
+struct PyPlan {
+  ScenePtr scene;
+  PlanRun run;
+  /// The plan JSON exactly as `duet plan --json` writes it.
+  std::string json() const;
+};
+
+/// "R1"/"R2" or 0/1. @throws duet::Error otherwise.
+ArmId armIndex(const pybind11::object& arm);
+/// The removable object named `name`. @throws duet::Error naming it when there is none.
+ObjectId objectIndex(const scene::Scene& scene, const std::string& name);
+/// rows x cols array of the rows' first `cols` values.
+pybind11::array_t<double> matrix(const std::vector<JointVector>& rows, Eigen::Index cols);
+
+}  // namespace duet::python

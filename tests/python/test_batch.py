@@ -1,0 +1,116 @@
+"""duet.batch on a LocalCluster of 2 workers: the outcomes of `duet plan` processes, no scene
+lost when a worker is killed, failures retried and reported, interrupted runs resumed."""
+import json
+import os
+import signal
+
+import pytest
+
+from conftest import cli
+
+pytest.importorskip("distributed")
+from dask.distributed import Client, LocalCluster  # noqa: E402
+
+from duet import batch  # noqa: E402
+
+SPECS = batch.generated_specs(50, first_seed=1, min_objects=6, max_objects=9)
+
+
+@pytest.fixture(scope="module")
+def client():
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=None)
+    c = Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+@pytest.fixture(scope="module")
+def cli_outcomes(tmp_path_factory):
+    """What 50 `duet generate` + `duet plan` processes answer."""
+    d = tmp_path_factory.mktemp("cli")
+    out = {}
+    for s in SPECS:
+        scene, plan = d / "scene.yaml", d / "plan.json"
+        cli("generate", "--objects", str(s["objects"]), "--seed", str(s["seed"]),
+            "-o", str(scene), check=0)
+        code, _, _ = cli("plan", str(scene), "--json", str(plan), "-q")
+        assert code in (0, 1)
+        p = json.loads(plan.read_text())
+        out[s["key"]] = (p["status"], p["stats"]["removals"], p["stats"]["steps"],
+                         p.get("makespan"))
+    return out
+
+
+def outcome(row):
+    makespan = None if row["makespan"] is None else round(row["makespan"], 6)
+    return (row["status"], row["removals"], row["steps"], makespan)
+
+
+def test_fifty_scenes_equal_fifty_processes(client, cli_outcomes, tmp_path):
+    out = tmp_path / "results.jsonl"
+    r = batch.run_batch(SPECS, str(out), client=client)
+    assert r["planned"] == 50 and r["failed"] == 0
+    rows = r["rows"]
+    assert [row["key"] for row in rows] == [s["key"] for s in SPECS]
+    assert {row["key"]: outcome(row) for row in rows} == cli_outcomes
+    assert all(row["validation"] == "valid" for row in rows if row["status"] == "solved")
+    assert any(row["status"] == "solved" for row in rows)
+    assert any(row["status"] == "no_solution" for row in rows)
+    assert len(out.read_text().splitlines()) == 50
+    csv_path = tmp_path / "results.csv"
+    batch.write_csv(rows, str(csv_path))
+    assert len(csv_path.read_text().splitlines()) == 51
+
+
+def test_a_killed_worker_loses_no_scene(client, cli_outcomes, tmp_path):
+    killed = []
+
+    def kill_one(done, total, row, c):
+        if done == 3 and not killed:
+            pids = c.run(os.getpid)  # {worker address: pid}
+            pid = sorted(pids.values())[0]
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
+
+    r = batch.run_batch(SPECS, str(tmp_path / "results.jsonl"), client=client,
+                        progress=kill_one)
+    assert killed
+    assert [row["key"] for row in r["rows"]] == [s["key"] for s in SPECS]
+    assert r["failed"] == 0
+    assert {row["key"]: outcome(row) for row in r["rows"]} == cli_outcomes
+    client.wait_for_workers(2, timeout=60)  # the nanny restarted it
+
+
+def test_interrupted_run_resumes_without_redoing(client, cli_outcomes, tmp_path):
+    out = tmp_path / "results.jsonl"
+
+    def interrupt(done, total, row, c):
+        if done == 12:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        batch.run_batch(SPECS, str(out), client=client, progress=interrupt)
+    first = batch.read_rows(str(out))
+    assert len(first) == 12
+    with open(out, "a") as f:
+        f.write('{"key": "torn')  # a row cut off by the interruption
+    r = batch.run_batch(SPECS, str(out), client=client)
+    assert r["skipped"] == 12 and r["planned"] == 38
+    assert {row["key"]: outcome(row) for row in r["rows"]} == cli_outcomes
+    for key, row in first.items():  # the earlier rows were kept, not redone
+        assert batch.read_rows(str(out))[key] == row
+
+
+def test_a_failing_task_is_retried_once_and_reported(client, tmp_path):
+    specs = [{"key": "bad", "seed": 1, "objects": "many", "layout": "dense"},
+             {"key": "bad-input", "seed": 1, "objects": 1, "layout": "dense"}] + SPECS[:2]
+    r = batch.run_batch(specs, str(tmp_path / "results.jsonl"), client=client)
+    rows = {row["key"]: row for row in r["rows"]}
+    assert len(rows) == 4 and r["failed"] == 1
+    assert rows["bad"]["status"] == "failed" and "ValueError" in rows["bad"]["reason"]
+    assert rows["bad-input"]["status"] == "error" and "num_objects" in rows["bad-input"]["reason"]
+    # A resumed run tries the failed scene again (and only it).
+    again = batch.run_batch(specs, str(tmp_path / "results.jsonl"), client=client)
+    assert again["planned"] == 1 and again["skipped"] == 3
