@@ -51,6 +51,12 @@ add_library(duet::duet ALIAS duet)
 
 add_subdirectory(apps/duet)
 if(DUET_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, not a pyenv one on PATH
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
   add_subdirectory(python)
 endif()
 

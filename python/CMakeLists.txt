@@ -1,13 +1,6 @@
 # The Python package `duet`: python/duet/*.py plus the compiled duet._core (pybind11), laid out
 # in build/python/duet so that PYTHONPATH=build/python imports it; `cmake --install` puts the
 # package where Debian's python3 finds it (DUET_PYTHON_INSTALL_DIR, under the prefix).
-if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, not a pyenv one on PATH
-endif()
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 REQUIRED CONFIG)
-
 set(DUET_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the package duet (relative to the prefix)")

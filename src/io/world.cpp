@@ -88,10 +88,12 @@ planning::KnownGrasps checkTargetsReachable(collision::CollisionWorld& world,
 PlanRun planWorld(World& world, const Settings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanRun run;
-  auto planner =
-      planning::makeMotionPlanner(settings.planner, *world.collision, world.known_grasps);
-  const task::TaskProblem problem{world.scene.targets, world.scene.assign};
-  run.plan = task::planTasks(*planner, problem, settings.task);
+  {  // the planner's teardown (mcr's roadmaps and threads) counts too
+    auto planner =
+        planning::makeMotionPlanner(settings.planner, *world.collision, world.known_grasps);
+    const task::TaskProblem problem{world.scene.targets, world.scene.assign};
+    run.plan = task::planTasks(*planner, problem, settings.task);
+  }
   // A target that no allowed arm has a reachable grasp of proves "no solution" by itself,
   // whatever else the search relied on; the reason gives the grasps' failures.
   if (!world.unreachable_targets.empty() && run.plan.status == task::PlanStatus::NoSolution) {

@@ -22,3 +22,7 @@ foreach(example plan_scene plot_trajectories benchmark_loop)
   set_tests_properties(python.example.${example} PROPERTIES TIMEOUT 300
     ENVIRONMENT "${duet_python_env};MPLBACKEND=Agg")
 endforeach()
+add_test(NAME python.install COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+  -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${DUET_PYTHON_INSTALL_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(python.install PROPERTIES TIMEOUT 600)
