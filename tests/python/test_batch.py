@@ -114,3 +114,40 @@ def test_a_failing_task_is_retried_once_and_reported(client, tmp_path):
     # A resumed run tries the failed scene again (and only it).
     again = batch.run_batch(specs, str(tmp_path / "results.jsonl"), client=client)
     assert again["planned"] == 1 and again["skipped"] == 3
+
+
+def test_command_line_on_a_cluster_started_by_hand(cli_outcomes, tmp_path):
+    """As docs/scale.md runs it on several machines: dask-scheduler and dask-worker started by
+    hand, python3 -m duet.batch given the scheduler's address."""
+    import subprocess
+    import sys
+    import time
+
+    sched_file = tmp_path / "scheduler.json"
+    procs = [subprocess.Popen(["dask-scheduler", "--scheduler-file", str(sched_file), "--port", "0",
+                               "--dashboard-address", ":0"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        for _ in range(300):
+            if sched_file.exists() and sched_file.stat().st_size:
+                break
+            time.sleep(0.1)
+        address = json.loads(sched_file.read_text())["address"]
+        procs.append(subprocess.Popen(["dask-worker", "--scheduler-file", str(sched_file),
+                                       "--nworkers", "1", "--nthreads", "1",
+                                       "--dashboard-address", ":0"],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        out, table = tmp_path / "r.jsonl", tmp_path / "r.csv"
+        r = subprocess.run([sys.executable, "-m", "duet.batch", "--generated", "8",
+                            "--objects", "6-9", "--scheduler", address, "--output", str(out),
+                            "--csv", str(table)], capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stderr
+        rows = batch.read_rows(str(out))
+        assert {k: outcome(v) for k, v in rows.items()} == \
+            {s["key"]: cli_outcomes[s["key"]] for s in SPECS[:8]}
+        assert len(table.read_text().splitlines()) == 9
+        assert "8 scenes (8 planned now, 0 from earlier runs)" in r.stderr
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            p.wait(timeout=60)
