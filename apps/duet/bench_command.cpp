@@ -122,8 +122,9 @@ int runBench(const BenchOptions& options) {
       for (const auto& planner : options.planners) {
         for (int seed = 1; seed <= options.seeds; ++seed) {
           const auto world = loadWorld(scene);
-          const PlanRun run = planWorld(*world, PlanOptions{planning::parsePlannerKind(planner),
-                                                            static_cast<std::uint64_t>(seed)});
+          const PlanRun run =
+              planWorld(*world, PlanOptions{planning::parsePlannerKind(planner),
+                                            static_cast<std::uint64_t>(seed), false, std::nullopt});
           Sample s;
           s.solved = run.plan.status == task::PlanStatus::Solved;
           s.removals = run.plan.removals();

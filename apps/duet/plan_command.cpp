@@ -11,6 +11,7 @@
 #include "duet/io/problem_io.hpp"
 #include "duet/io/world.hpp"
 #include "duet/planning/planner_factory.hpp"
+#include "duet/planning/planner_settings.hpp"
 #include "duet/task/abstract_oracle.hpp"
 #include "duet/task/task_planner.hpp"
 #include "output.hpp"
@@ -24,6 +25,7 @@ struct PlanCommandOptions {
   std::string planner = "mcr";
   std::optional<std::uint64_t> seed;
   bool optimal = false;
+  std::optional<int> budget;
   OutputOptions output;
   std::string html_out;
   bool quiet = false;
@@ -58,7 +60,7 @@ int runPlan(const PlanCommandOptions& options) {
 
   const auto world = loadWorld(options.file);
   const PlanRun run = planWorld(*world, PlanOptions{planning::parsePlannerKind(options.planner),
-                                                    options.seed, options.optimal});
+                                                    options.seed, options.optimal, options.budget});
   PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, world->objectNames(),
                     secondsSince(t0)};
   std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
@@ -80,6 +82,12 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"mcr", "rrtconnect"}));
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
+  cmd->add_option("--budget", options->budget,
+                  "mcr: roadmap vertices per arm it may grow to before answering \"no solution\" "
+                  "(default " +
+                      std::to_string(planning::PlannerSettings{}.roadmap_budget) +
+                      ", or the robot file's roadmap_budget)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");
   cmd->add_option("--ros-trajectory", options->output.trajectory_out,
                   "write each arm's whole trajectory as ROS JointTrajectory JSON (- for stdout)");

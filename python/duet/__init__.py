@@ -58,12 +58,13 @@ def load_robot(name_or_path):
 def plan(scene, planner="mcr", seed=None, optimal=False, budget=None):
     """Plans `scene` (a Scene, path or dict) as `duet plan` does; returns a duet.Plan.
 
-    seed: None takes the scene's seed (as the CLI without --seed). budget: reserved for the
-    motion-planning budget setting; only None is accepted in this version.
+    seed: None takes the scene's seed (as the CLI without --seed). budget: mcr's roadmap
+    budget, vertices per arm it may grow to before answering "no solution" (`duet plan
+    --budget`); None takes the robot file's roadmap_budget or the default.
     """
-    if budget is not None:
-        raise Error("budget: not supported by this version of Duet (expected None)")
-    return _core.plan(load_scene(scene), planner, seed, bool(optimal))
+    if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int)):
+        raise Error("budget: expected a whole number in [1, 1000000], got %r" % (budget,))
+    return _core.plan(load_scene(scene), planner, seed, bool(optimal), budget)
 
 
 def validate(scene, plan):

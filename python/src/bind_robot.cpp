@@ -27,7 +27,8 @@ std::shared_ptr<PyMotionPlanner> makePlanner(const ScenePtr& scene, const std::s
   auto out = std::make_shared<PyMotionPlanner>();
   out->scene = scene;
   const World& world = *scene->world;
-  const Settings settings = world.settings(PlanOptions{planning::parsePlannerKind(planner), seed});
+  const Settings settings =
+      world.settings(PlanOptions{planning::parsePlannerKind(planner), seed, false, std::nullopt});
   out->planner =
       planning::makeMotionPlanner(settings.planner, *world.collision, world.known_grasps);
   return out;

@@ -22,6 +22,8 @@ Settings World::settings(const PlanOptions& options) const {
   Settings s;
   s.planner.grasp = grasp;
   if (robot.roadmap_size > 0) s.planner.roadmap_size = robot.roadmap_size;
+  if (robot.roadmap_budget > 0) s.planner.roadmap_budget = robot.roadmap_budget;
+  if (options.budget) s.planner.roadmap_budget = *options.budget;
   s.planner.kind = options.planner;
   s.planner.seed = options.seed.value_or(scene.seed);
   s.task.optimal = options.optimal;

@@ -25,6 +25,13 @@ def test_seed_and_optimal_reach_the_planner(tmp_path):
     assert duet.plan(path, seed=7, optimal=True).to_json() == out
 
 
+def test_budget_reaches_the_planner():
+    path = os.path.join(ROOT, "data", "scenes", "clutter", "shelf.yaml")
+    for budget in (300, 1200):
+        _, out, _ = cli("plan", path, "--budget", str(budget), "--json", "-", "-q")
+        assert duet.plan(path, budget=budget).to_json() == out
+
+
 def test_plan_fields_agree_with_its_json(experiment1):
     plan = duet.plan(experiment1)
     data = json.loads(plan.to_json())

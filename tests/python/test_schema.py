@@ -14,6 +14,7 @@ SCHEMA = json.load(open(os.path.join(ROOT, "docs", "plan.schema.json")))
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
 INPUTS = sorted(glob.glob(os.path.join(ROOT, "data", "scenes", "*.yaml")) +
                 glob.glob(os.path.join(ROOT, "data", "scenes", "test", "*.yaml")) +
+                glob.glob(os.path.join(ROOT, "data", "scenes", "clutter", "*.yaml")) +
                 glob.glob(os.path.join(ROOT, "data", "problems", "*.yaml")))
 
 

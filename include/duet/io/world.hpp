@@ -25,10 +25,11 @@ struct PlanOptions {
   planning::PlannerKind planner = planning::PlannerKind::Mcr;
   std::optional<std::uint64_t> seed;  ///< overrides the scene's
   bool optimal = false;
+  std::optional<int> budget;  ///< mcr's roadmap budget (vertices per arm); overrides the robot's
 };
 
 /// Every setting of one run, merged once: the defaults, then the robot file's values
-/// (`roadmap_size`), then PlanOptions.
+/// (`roadmap_size`, `roadmap_budget`), then PlanOptions.
 struct Settings {
   planning::PlannerSettings planner;
   task::TaskSettings task;
