@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DUET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DUET_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DUET_BUILD_PYTHON "Build the Python package duet (pybind11)" ON)
 
 include(GNUInstallDirs)
 include(cmake/Sanitizers.cmake)
@@ -50,6 +51,15 @@ add_dependencies(duet duet_rrtconnect)  # whatever links duet can plan with rrtc
 add_library(duet::duet ALIAS duet)
 
 add_subdirectory(apps/duet)
+if(DUET_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, not a pyenv one on PATH
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  add_subdirectory(python)
+endif()
 
 if(DUET_BUILD_TESTS)
   enable_testing()
