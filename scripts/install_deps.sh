@@ -11,6 +11,7 @@ packages=(
   python3-dev pybind11-dev python3-jsonschema python3-matplotlib python3-dask python3-distributed
   libjs-three chromium
   clang-14 libfuzzer-14-dev   # sanitizer and fuzzing builds (docs/hardening.md)
+  clang-format                # tests/style/format_check.sh (ctest style.clang_format)
 )
 # Node.js runs the player's browser tests; a machine with its own Node.js (and npm) keeps it.
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)

@@ -14,3 +14,5 @@ add_subdirectory(view)
 add_subdirectory(install)
 add_subdirectory(fuzz)
 add_subdirectory(python)
+# Every C++ source follows .clang-format.
+add_test(NAME style.clang_format COMMAND sh ${PROJECT_SOURCE_DIR}/tests/style/format_check.sh ${PROJECT_SOURCE_DIR})

@@ -12,7 +12,6 @@
 #include "duet/core/error.hpp"
 #include "duet/io/paths.hpp"
 #include "duet/io/scene_generator.hpp"
-#include "duet/planning/planner_factory.hpp"
 #include "duet/io/scene_io.hpp"
 #include "duet/io/world.hpp"
 #include "duet/planning/planner_factory.hpp"

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <tuple>
 
@@ -19,7 +19,9 @@ template <class T>
 class TiledGrid {
  public:
   TiledGrid(std::size_t n1, std::size_t n2, const T& init)
-      : tiles2_((n2 + kTile - 1) / kTile), init_(init), tiles_(((n1 + kTile - 1) / kTile) * tiles2_) {}
+      : tiles2_((n2 + kTile - 1) / kTile),
+        init_(init),
+        tiles_(((n1 + kTile - 1) / kTile) * tiles2_) {}
   T& at(std::size_t i, std::size_t j) {
     auto& tile = tiles_[(i / kTile) * tiles2_ + j / kTile];
     if (!tile) {

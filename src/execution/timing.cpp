@@ -170,8 +170,7 @@ TimedPlan timePlan(const robot::RobotModel& robot, const task::Plan& plan,
           for (std::size_t j = 0; j < n2; ++j) held2[j] = B.attachedAt(j);
           search_cells = step_cells(A.timing.q, held1, B.timing.q, held2);
         }
-        CoordinationResult r =
-            coordinate(A.timing.t, B.timing.t, rest1, rest2, search_cells, cs);
+        CoordinationResult r = coordinate(A.timing.t, B.timing.t, rest1, rest2, search_cells, cs);
         std::string margin_note;
         if (!r.found && cs.margin_cells > 0) {
           CoordinationSettings bare = cs;

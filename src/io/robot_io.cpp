@@ -423,9 +423,9 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
   const std::string file = source.empty() ? "<robot>" : source;
   const Reader reader(file);
   const Value root = reader.document(text, kMaxRobotBytes, "a robot description", "urdf, arms");
-  const Fields f =
-      reader.fields(root, {"name", "urdf", "table_link", "lift_height", "roadmap_size", "roadmap_budget", "arms"},
-                    "a robot description");
+  const Fields f = reader.fields(
+      root, {"name", "urdf", "table_link", "lift_height", "roadmap_size", "roadmap_budget", "arms"},
+      "a robot description");
 
   RobotModel model;
   model.source = file;

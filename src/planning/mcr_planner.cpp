@@ -570,17 +570,18 @@ struct McrPlanner::Impl {
       switch (type) {
         case kPreConn: {
           Conn& conn = cc.pre_conns[static_cast<std::size_t>(i)];
-          return apply(w.checkMotion({arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp}, near),
-                       conn.state, conn.label) &&
+          return apply(
+                     w.checkMotion({arm, rm.q[static_cast<std::size_t>(conn.v)], g.pregrasp}, near),
+                     conn.state, conn.label) &&
                  !touchesOwn(label);
         }
         case kApproach:
-          return apply(w.checkMotion({arm, g.pregrasp, g.grasp}, near),
-                       cc.approach_state, cc.approach_label) &&
+          return apply(w.checkMotion({arm, g.pregrasp, g.grasp}, near), cc.approach_state,
+                       cc.approach_label) &&
                  !touchesOwn(label);
         case kLiftEdge:
-          return apply(w.checkMotion({arm, g.grasp, g.lift, &cc.cand.lifting}, near),
-                       cc.lift_state, cc.lift_label);
+          return apply(w.checkMotion({arm, g.grasp, g.lift, &cc.cand.lifting}, near), cc.lift_state,
+                       cc.lift_label);
         case kLiftConn: {
           Conn& conn = cc.lift_conns[static_cast<std::size_t>(i)];
           return apply(
@@ -597,8 +598,7 @@ struct McrPlanner::Impl {
             slot.state = kInvalid;
             return false;
           }
-          collision::CheckResult r =
-              w.checkCarriedMotion(
+          collision::CheckResult r = w.checkCarriedMotion(
               {arm, rm.q[static_cast<std::size_t>(e.u)], rm.q[static_cast<std::size_t>(e.v)], att},
               res);
           r.hits |= e.label;
@@ -993,7 +993,8 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
       if (!*ref.certified) {
         // Roadmap edges serve every object and the motions to the grasp look at this one; a
         // carried object is never reported.
-        const auto r = detail::certify(world, {q.arm, pts[i], pts[i + 1], ref.attached}, cert_checks);
+        const auto r =
+            detail::certify(world, {q.arm, pts[i], pts[i + 1], ref.attached}, cert_checks);
         *ref.certified = true;
         *ref.label = r.hits;
         *ref.state = r.fixed_collision ? kInvalid : kValid;
@@ -1018,8 +1019,9 @@ MotionResult McrPlanner::Impl::query(const MotionQuery& q) {
         bool cut = false;
         if (settings.shortcut)
           for (std::size_t j = b; j >= i + 2 && !cut; --j)
-            if ((cut = detail::certifiedShortcut(world, {q.arm, pts[i], pts[j], att}, sr.cover, mask,
-                                                 settings.roadmap_resolution, cert_checks, label)))
+            if ((cut =
+                     detail::certifiedShortcut(world, {q.arm, pts[i], pts[j], att}, sr.cover, mask,
+                                               settings.roadmap_resolution, cert_checks, label)))
               next = j;
         if (!cut && !keepSegment(i, label, mask)) {
           redo = true;

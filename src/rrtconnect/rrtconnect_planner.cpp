@@ -181,7 +181,8 @@ struct RrtConnectPlanner::Impl {
                                               MotionStats& stats) {
     // An invalid start or goal would make RRT-Connect wait for a valid goal sample (OMPL sleeps
     // between attempts): answer at once.
-    if (!v.ok(world.checkState({arm, a, v.attached})) || !v.ok(world.checkState({arm, b, v.attached})))
+    if (!v.ok(world.checkState({arm, a, v.attached})) ||
+        !v.ok(world.checkState({arm, b, v.attached})))
       return std::nullopt;
     const int dof = world.dof(arm);
     auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
@@ -309,8 +310,7 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
   for (std::size_t ci = 0; ci < cands.size(); ++ci) {
     const auto& c = cands[ci];
     const auto& g = c.grasp;
-    const auto approach =
-        world.checkMotion({q.arm, g.pregrasp, g.grasp}, settings.resolution);
+    const auto approach = world.checkMotion({q.arm, g.pregrasp, g.grasp}, settings.resolution);
     const auto lifting =
         world.checkMotion({q.arm, g.grasp, g.lift, &c.lifting}, settings.resolution);
     if (approach.fixed_collision || (approach.hits & own).any() || lifting.fixed_collision)

@@ -226,7 +226,6 @@ std::string failureReason(const ManipulationTaskGraph& graph, const TaskProblem&
   return name + ": no sequence of removals clears it";
 }
 
-
 }  // namespace
 
 Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem,

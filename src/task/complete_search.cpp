@@ -32,8 +32,8 @@ class CompleteBacktracking {
     const bool found = search();
     result.nodes = nodes_;
     if (!found) {
-      result.status = cut_ ? CompleteSearchResult::Status::Budget
-                           : CompleteSearchResult::Status::NoPlan;
+      result.status =
+          cut_ ? CompleteSearchResult::Status::Budget : CompleteSearchResult::Status::NoPlan;
       return result;
     }
     result.status = CompleteSearchResult::Status::Found;

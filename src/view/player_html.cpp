@@ -29,8 +29,8 @@ double round6(double v) {
 json pose(const Pose& p) {
   const Eigen::Quaterniond q(p.linear());
   const Eigen::Vector3d t = p.translation();
-  return {round6(t.x()), round6(t.y()), round6(t.z()),
-          round6(q.x()), round6(q.y()), round6(q.z()), round6(q.w())};
+  return {round6(t.x()), round6(t.y()), round6(t.z()), round6(q.x()),
+          round6(q.y()), round6(q.z()), round6(q.w())};
 }
 
 json vector(const Eigen::VectorXd& v) {
@@ -111,7 +111,8 @@ json planData(const ViewPlan& plan) {
                        {"close_t", a.close_t},
                        {"open_t", a.open_t ? json(*a.open_t) : json(nullptr)}});
   }
-  return {{"makespan", plan.makespan}, {"steps", std::move(steps)}, {"actions", std::move(actions)}};
+  return {
+      {"makespan", plan.makespan}, {"steps", std::move(steps)}, {"actions", std::move(actions)}};
 }
 
 std::string readFile(const std::string& path, const std::string& what) {
@@ -162,7 +163,10 @@ json playerData(const robot::RobotModel& robot, const scene::Scene& scene, const
   return {{"name", scene.name},
           {"robot", robot.name},
           {"table",
-           {{"x_min", t.x_min}, {"x_max", t.x_max}, {"y_min", t.y_min}, {"y_max", t.y_max},
+           {{"x_min", t.x_min},
+            {"x_max", t.x_max},
+            {"y_min", t.y_min},
+            {"y_max", t.y_max},
             {"thickness", t.thickness}}},
           {"cell", std::move(cell)},
           {"fixed", std::move(fixed)},

@@ -200,8 +200,8 @@ std::string renderSceneSvg(const robot::RobotModel& robot, const scene::Scene& s
     robot::forwardKinematics(arm, q.data(), links.data());
     for (const auto& body : arm.bodies) {
       if (body.preshape == hidden) continue;
-      const Pose pose = body.link >= 0 ? links[static_cast<std::size_t>(body.link)] * body.origin
-                                       : body.origin;
+      const Pose pose =
+          body.link >= 0 ? links[static_cast<std::size_t>(body.link)] * body.origin : body.origin;
       Outline o = outline(body.shape, pose, project);
       o.fill = kArmColours[a];
       o.stroke = "#37474f";

@@ -40,8 +40,8 @@ class Reader {
     const std::string name = string(j, key);
     const ObjectId id = scene_.objectIndex(name);
     if (id < 0)
-      fail(key, "object " + name + " is not in scene " + scene_.name +
-                    " (a plan for another scene?)");
+      fail(key,
+           "object " + name + " is not in scene " + scene_.name + " (a plan for another scene?)");
     return id;
   }
   std::vector<ObjectId> objects(const json& j, const std::string& key) const {
@@ -98,9 +98,9 @@ void checkObjectPose(const Reader& r, const json& pose, const scene::Scene& scen
   const Eigen::Vector3d at = o.pose.translation();
   if ((planned - at).norm() > 1e-3) {
     std::ostringstream what;
-    what << o.id << " was grasped at (" << planned.x() << ", " << planned.y() << ", "
-         << planned.z() << "), scene " << scene.name << " has it at (" << at.x() << ", " << at.y()
-         << ", " << at.z() << ") (a plan for another scene?)";
+    what << o.id << " was grasped at (" << planned.x() << ", " << planned.y() << ", " << planned.z()
+         << "), scene " << scene.name << " has it at (" << at.x() << ", " << at.y() << ", "
+         << at.z() << ") (a plan for another scene?)";
     r.fail(key + "object_pose", what.str());
   }
 }
@@ -116,7 +116,8 @@ ViewAction readAction(const Reader& r, const json& j, const scene::Scene& scene,
   if (kind != "remove" && kind != "grasp")
     r.fail(key + "action", "expected remove or grasp, got " + kind);
   a.remove = kind == "remove";
-  if (j.contains("blocking_set")) a.blocking_set = r.objects(j["blocking_set"], key + "blocking_set");
+  if (j.contains("blocking_set"))
+    a.blocking_set = r.objects(j["blocking_set"], key + "blocking_set");
   if (j.contains("object_pose")) checkObjectPose(r, j["object_pose"], scene, a.object, key);
   if (!j.contains("trajectory")) return a;
   readTrajectory(r, j["trajectory"], robot.arms[arm], key + "trajectory.", a);
@@ -161,7 +162,8 @@ task::GraphNode readNode(const Reader& r, const json& j, std::size_t index) {
 ViewPlan viewPlan(const json& j, const scene::Scene& scene, const robot::RobotModel& robot,
                   const std::string& where) {
   const Reader r(scene, where);
-  if (!j.is_object()) r.fail("(top level)", "expected an object, got " + std::string(j.type_name()));
+  if (!j.is_object())
+    r.fail("(top level)", "expected an object, got " + std::string(j.type_name()));
   const std::string status = r.string(r.at(j, "status", ""), "status");
   ViewPlan out;
   out.graph.status = status == "solved" ? task::PlanStatus::Solved : task::PlanStatus::NoSolution;
@@ -190,13 +192,15 @@ ViewPlan viewPlan(const json& j, const scene::Scene& scene, const robot::RobotMo
     }
     step.label = label + ">";
     step.start_t = steps[s].contains("start_t") ? r.number(steps[s]["start_t"], "start_t") : 0.0;
-    step.duration = steps[s].contains("duration") ? r.number(steps[s]["duration"], "duration") : 0.0;
+    step.duration =
+        steps[s].contains("duration") ? r.number(steps[s]["duration"], "duration") : 0.0;
     out.steps.push_back(std::move(step));
     out.graph.steps.push_back(std::move(graph_step));
   }
   if (j.contains("graph") && j["graph"].contains("nodes")) {
     const json& nodes = r.array(j["graph"]["nodes"], "graph.nodes");
-    for (std::size_t i = 0; i < nodes.size(); ++i) out.graph.graph.push_back(readNode(r, nodes[i], i));
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      out.graph.graph.push_back(readNode(r, nodes[i], i));
   }
   if (j.contains("makespan")) out.makespan = r.number(j["makespan"], "makespan");
   for (const auto& a : out.actions)

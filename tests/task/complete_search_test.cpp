@@ -115,8 +115,8 @@ std::string replay(const Plan& plan, const AbstractProblem& p) {
       if (!so) return at + "arm cannot reach the object";
       for (std::size_t j = 0; j < p.objects.size(); ++j)
         if (so->test(j) && !(gone & (1u << j))) return at + "blocked by " + p.objects[j];
-      const bool target = std::find(p.targets.begin(), p.targets.end(), a->object) !=
-                          p.targets.end();
+      const bool target =
+          std::find(p.targets.begin(), p.targets.end(), a->object) != p.targets.end();
       if (target != (a->kind == ActionKind::Grasp)) return at + "wrong action kind";
       if (target) {
         if (p.assign.count(a->object) && p.assign.at(a->object) != r) return at + "not assigned";
@@ -178,9 +178,9 @@ TEST(CompleteSearch, SolvesEveryProblemBruteForceSolves) {
   EXPECT_GT(brute_solved, kProblems / 4);
   EXPECT_LT(brute_solved, kProblems);
   EXPECT_LT(paper_solved, brute_solved);
-  std::cout << "brute force solves " << brute_solved << "/" << kProblems
-            << ", Algorithm 1 alone " << paper_solved << ", default mode " << solved << " ("
-            << by_backtracking << " by the complete backtracking, " << by_exact
+  std::cout << "brute force solves " << brute_solved << "/" << kProblems << ", Algorithm 1 alone "
+            << paper_solved << ", default mode " << solved << " (" << by_backtracking
+            << " by the complete backtracking, " << by_exact
             << " by the exact fallback), default mode " << seconds * 1e3 << " ms in all\n";
 }
 

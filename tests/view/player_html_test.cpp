@@ -42,8 +42,9 @@ TEST_F(PlayerHtmlTest, BodiesSayWhichHandStateTheyBelongTo) {
   const auto& arm = robot.arms[0];
   for (std::size_t b = 0; b < arm.bodies.size(); ++b) {
     const std::string& link = arm.links[static_cast<std::size_t>(arm.bodies[b].link)].name;
-    const std::string want =
-        link == "R1_fingers_open" ? "open" : link == "R1_fingers_closed" ? "closed" : "always";
+    const std::string want = link == "R1_fingers_open"     ? "open"
+                             : link == "R1_fingers_closed" ? "closed"
+                                                           : "always";
     EXPECT_EQ(data["arms"][0]["bodies"][b]["show"], want) << link;
     ++count[want];
   }

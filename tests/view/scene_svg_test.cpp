@@ -81,7 +81,8 @@ TEST_F(RenderTest, FrontViewDrawsTheBoxsExtentAndTheCylindersSide) {
   ASSERT_FALSE(side.empty());
   EXPECT_NEAR(side.front().first, -0.23, 1e-4);
   EXPECT_NEAR(side.back().first, -0.17, 1e-4);
-  for (const auto& p : side) EXPECT_TRUE(std::abs(p.second) < 1e-4 || std::abs(p.second + 0.15) < 1e-4);
+  for (const auto& p : side)
+    EXPECT_TRUE(std::abs(p.second) < 1e-4 || std::abs(p.second + 0.15) < 1e-4);
 }
 
 TEST_F(RenderTest, ProjectionNamesAreChecked) {

@@ -8,8 +8,8 @@
 #include "duet/core/error.hpp"
 #include "duet/io/robot_io.hpp"
 #include "duet/io/scene_io.hpp"
-#include "view/fixtures.hpp"
 #include "duet/robot/kinematics.hpp"
+#include "view/fixtures.hpp"
 
 namespace duet::view {
 namespace {
@@ -31,15 +31,16 @@ class ViewPlanTest : public ::testing::Test {
     }
     json q_mid = q0;
     q_mid[0] = home[0] + 0.2;
-    json action = {{"object", "B1"},
-                   {"action", "remove"},
-                   {"blocking_set", json::array()},
-                   {"trajectory",
-                    {{"joint_names", json::array()},
-                     {"points", {{{"t", 1.0}, {"q", q0}}, {{"t", 2.0}, {"q", q_mid}},
-                                 {{"t", 3.0}, {"q", q1}}}}}},
-                   {"grasp_t", 2.0},
-                   {"release_t", 3.0}};
+    json action = {
+        {"object", "B1"},
+        {"action", "remove"},
+        {"blocking_set", json::array()},
+        {"trajectory",
+         {{"joint_names", json::array()},
+          {"points",
+           {{{"t", 1.0}, {"q", q0}}, {{"t", 2.0}, {"q", q_mid}}, {{"t", 3.0}, {"q", q1}}}}}},
+        {"grasp_t", 2.0},
+        {"release_t", 3.0}};
     return {{"status", "solved"},
             {"steps", {{{"R1", action}, {"R2", nullptr}, {"start_t", 0.0}, {"duration", 3.0}}}},
             {"graph", {{"nodes", json::array()}}}};

@@ -16,7 +16,7 @@ class Error : public std::runtime_error {
 }  // namespace duet
 
 /// Throws duet::Error with `message` (anything streamable into a std::string) unless `cond`.
-#define DUET_THROW_UNLESS(cond, message)                 \
-  do {                                                   \
+#define DUET_THROW_UNLESS(cond, message)                    \
+  do {                                                      \
     if (!(cond)) throw ::duet::Error(std::string(message)); \
   } while (false)

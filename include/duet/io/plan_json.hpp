@@ -29,8 +29,9 @@ struct PlanJsonOptions {
 ///   velocities, rad/s, when known), "grasp_t" and "release_t" (absent for a target), "close_t"
 ///   and "open_t"; when `robot` is given and the action has a path, "object_pose" (world <-
 ///   object at the grasp), "grasp" (object <- TCP), "tcp_at_grasp" and "tcp_at_release" (world
-///   <- TCP; absent for a target), each {"xyz", "rpy"} as in the scene file; beside them the step's extras "start_t", "duration",
-///   "coordination" ("single" | "concurrent" | "delayed" | "sequential") and "note";
+///   <- TCP; absent for a target), each {"xyz", "rpy"} as in the scene file; beside them the step's
+///   extras "start_t", "duration", "coordination" ("single" | "concurrent" | "delayed" |
+///   "sequential") and "note";
 /// - "graph": {"nodes": [{"id", "is_target", "roots", "root_cost" {root: n}, "local_cost"
 ///   {R1, R2}, "states" {R1, R2: "Empty" | "Null" | "Free" | "Blocked"}, "blocking_sets"
 ///   {R1, R2: [names]}, "null_reasons" {R1, R2}, "parents"}]};

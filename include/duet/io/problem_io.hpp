@@ -23,7 +23,8 @@
 /// An object named in a blocking set but without an entry of its own in `paths` is unreachable
 /// by every robot (AbstractProblem::implicit lists them; `O9: {}` says the same explicitly).
 /// Targets and assignments must name objects of `paths`. ObjectIds follow the natural order of
-/// the names ("O2" before "O10"), whatever the order in the file. Errors are one line: `<file>:<line>: <key path>: expected ..., got ...`.
+/// the names ("O2" before "O10"), whatever the order in the file. Errors are one line:
+/// `<file>:<line>: <key path>: expected ..., got ...`.
 namespace duet::io {
 
 using AbstractProblem = task::AbstractProblem;

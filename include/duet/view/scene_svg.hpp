@@ -18,8 +18,8 @@ Projection parseProjection(const std::string& name);
 
 struct SvgSettings {
   Projection projection = Projection::Top;
-  double t = 0.0;              ///< s on the plan's clock (ignored without a plan)
-  double pixels_per_m = 500.0; ///< the drawing's width and height attributes
+  double t = 0.0;               ///< s on the plan's clock (ignored without a plan)
+  double pixels_per_m = 500.0;  ///< the drawing's width and height attributes
 };
 
 /// A static picture of the cell at time `settings.t`: every shape (cell bodies, fixed and

@@ -18,20 +18,20 @@ namespace duet::view {
 struct ViewAction {
   ArmId arm = 0;
   ObjectId object = -1;
-  bool remove = true;                ///< "remove" (else "grasp": a target, held to the end)
+  bool remove = true;  ///< "remove" (else "grasp": a target, held to the end)
   std::vector<ObjectId> blocking_set;
-  std::size_t step = 0;              ///< 0-based step index
-  std::vector<double> t;             ///< s, increasing; empty for an untimed (abstract) plan
-  std::vector<JointVector> q;        ///< one per t
+  std::size_t step = 0;        ///< 0-based step index
+  std::vector<double> t;       ///< s, increasing; empty for an untimed (abstract) plan
+  std::vector<JointVector> q;  ///< one per t
   double grasp_t = 0.0;
   std::optional<double> release_t;
-  double close_t = 0.0;              ///< the hand is closed over [close_t, open_t)
+  double close_t = 0.0;  ///< the hand is closed over [close_t, open_t)
   std::optional<double> open_t;
 };
 
 struct ViewStep {
   double start_t = 0.0, duration = 0.0;
-  std::string label;                 ///< "<remove O7, remove O4>"; "-" for an idle arm
+  std::string label;                         ///< "<remove O7, remove O4>"; "-" for an idle arm
   std::array<int, kNumArms> action{-1, -1};  ///< index into ViewPlan::actions per arm
 };
 
@@ -40,7 +40,7 @@ struct ViewPlan {
   std::vector<ViewStep> steps;
   std::vector<ViewAction> actions;
   double makespan = 0.0;
-  task::Plan graph;                  ///< the task graph and the chosen actions (for the drawing)
+  task::Plan graph;  ///< the task graph and the chosen actions (for the drawing)
 };
 
 /// Reads a plan JSON (design.md) for `scene` and `robot`.
