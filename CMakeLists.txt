@@ -30,7 +30,8 @@ duet_module(task      DEPS duet_core)
 duet_module(execution DEPS duet_collision)
 duet_module(validate  DEPS duet_robot duet_scene fcl nlohmann_json::nlohmann_json)
 duet_module(io        DEPS duet_task duet_planning duet_execution duet_validate
-                           yaml-cpp nlohmann_json::nlohmann_json duet_urdfdom)
+                           yaml-cpp nlohmann_json::nlohmann_json duet_urdfdom
+                           assimp::assimp Qhull::qhull_r)
 duet_module(view      DEPS duet_io)
 
 # The paper's RRT-Connect lives in a shared module that planning::makeMotionPlanner loads on

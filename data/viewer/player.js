@@ -100,6 +100,13 @@
     if (s.type === 'box') return new THREE.BoxBufferGeometry(d[0], d[1], d[2]);
     if (s.type === 'cylinder') return new THREE.CylinderBufferGeometry(d[0], d[0], d[1], 28).rotateX(Math.PI / 2);
     if (s.type === 'capsule') return capsuleGeometry(d[0], d[1]);
+    if (s.type === 'hull') {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(s.vertices, 3));
+      g.setIndex(s.triangles);
+      g.computeVertexNormals();
+      return g;
+    }
     return new THREE.SphereBufferGeometry(d[0], 20, 14);
   }
   function mesh(shape, colour, opacity) {

@@ -147,7 +147,8 @@ ArmBodies armBodies(const robot::ArmModel& model, robot::HandPreshape absent, in
       const auto& jn = model.joints[static_cast<std::size_t>(next)];
       const Eigen::Vector3d p = jn.origin.translation(), z = jn.origin.linear() * jn.axis;
       const auto& body = d.bodies[static_cast<std::size_t>(i)];
-      on = body.shape.type != ShapeType::Box &&  // the others are symmetric about that segment
+      on = body.shape.type != ShapeType::Box &&   // the primitives but boxes are symmetric
+           body.shape.type != ShapeType::Hull &&  // about that segment
            (body.link_a - p).cross(z).norm() < 1e-9 && (body.link_b - p).cross(z).norm() < 1e-9;
     }
     d.on_next_axis.push_back(on);

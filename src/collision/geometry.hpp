@@ -48,6 +48,11 @@ inline Aabb shapeAabb(const Shape& shape, const Pose& pose) noexcept {
       half =
           r.col(2).cwiseAbs() * (0.5 * shape.dims.y()) + Eigen::Vector3d::Constant(shape.dims.x());
       break;
+    case ShapeType::Hull: {
+      const Eigen::Vector3d m = pose * shape.hull->box_center;
+      half = r.cwiseAbs() * shape.hull->box_half;
+      return {m - half, m + half};
+    }
     case ShapeType::Sphere:
     default:
       half = Eigen::Vector3d::Constant(shape.dims.x());
@@ -64,9 +69,43 @@ struct BoundingCapsule {
   bool exact = false;
 };
 
+/// A capsule containing every vertex of `hull` (so the hull): its axis along the longest side
+/// of the hull's box, through the middle of the box's cross-section, the radius the farthest
+/// vertex's distance from that line, the segment as short as that radius allows.
+inline BoundingCapsule hullCapsule(const ConvexHull& hull) noexcept {
+  int k = 0;
+  hull.box_half.maxCoeff(&k);
+  Eigen::Vector3d centre = hull.box_center;
+  double r2 = 0.0;
+  for (const auto& v : hull.vertices) {
+    Eigen::Vector3d d = v - centre;
+    d[k] = 0.0;
+    r2 = std::max(r2, d.squaredNorm());
+  }
+  double lo = 1e300, hi = -1e300;  // lo: the segment's lowest start, hi: its highest end
+  for (const auto& v : hull.vertices) {
+    Eigen::Vector3d d = v - centre;
+    const double t = d[k];
+    d[k] = 0.0;
+    const double s = std::sqrt(std::max(0.0, r2 - d.squaredNorm()));
+    lo = std::min(lo, t + s);
+    hi = std::max(hi, t - s);
+  }
+  if (lo > hi) lo = hi = 0.5 * (lo + hi);
+  BoundingCapsule out;
+  out.a = centre;
+  out.b = centre;
+  out.a[k] += lo;
+  out.b[k] += hi;
+  out.radius = std::sqrt(r2) * (1.0 + 1e-12) + 1e-12;
+  return out;
+}
+
 inline BoundingCapsule boundingCapsule(const Shape& shape) noexcept {
   BoundingCapsule out;
   switch (shape.type) {
+    case ShapeType::Hull:
+      return hullCapsule(*shape.hull);
     case ShapeType::Box: {
       int k = 0;
       shape.dims.maxCoeff(&k);
@@ -150,6 +189,11 @@ inline double shapeExtent(const Shape& shape) noexcept {
       return std::hypot(shape.dims.x(), 0.5 * shape.dims.y());
     case ShapeType::Capsule:
       return 0.5 * shape.dims.y() + shape.dims.x();
+    case ShapeType::Hull: {
+      double r2 = 0.0;
+      for (const auto& v : shape.hull->vertices) r2 = std::max(r2, v.squaredNorm());
+      return std::sqrt(r2);
+    }
     case ShapeType::Sphere:
     default:
       return shape.dims.x();
@@ -210,6 +254,11 @@ inline double support(const Shape& shape, const Pose& pose, const Eigen::Vector3
              d.x() * std::sqrt(std::max(0.0, 1.0 - l.z() * l.z()));
     case ShapeType::Capsule:
       return c + 0.5 * d.y() * std::abs(l.z()) + d.x();
+    case ShapeType::Hull: {
+      double best = -1e300;
+      for (const auto& v : shape.hull->vertices) best = std::max(best, l.dot(v));
+      return c + best;
+    }
     case ShapeType::Sphere:
     default:
       return c + d.x();

@@ -45,6 +45,9 @@ UpAxis upAxis(const scene::Object& object) {
     case ShapeType::Sphere:
       up.half = s.dims.x();
       break;
+    case ShapeType::Hull:  // scene objects are primitives; a hull's box bounds it
+      up.half = std::abs(s.hull->box_center[up.index]) + s.hull->box_half[up.index];
+      break;
   }
   return up;
 }

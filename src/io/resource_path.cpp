@@ -49,8 +49,9 @@ Resource resolveResource(const std::string& uri, const fs::path& base_dir,
     }
     std::string searched;
     for (const fs::path& dir : search) searched += (searched.empty() ? "" : ":") + dir.string();
-    return {{}, "package '" + package + "' is on no package path (searched " + searched +
-                    "; set package_path or ROS_PACKAGE_PATH)"};
+    return {{},
+            "package '" + package + "' is on no package path (searched " + searched +
+                "; set package_path or ROS_PACKAGE_PATH)"};
   }
   if (uri.rfind(kFile, 0) == 0) {
     const fs::path p(uri.substr(kFile.size()));

@@ -11,7 +11,10 @@
 #include <set>
 
 #include "duet/core/error.hpp"
+#include "duet/io/mesh_io.hpp"
 #include "duet/io/paths.hpp"
+#include "duet/robot/kinematics.hpp"
+#include "resource_path.hpp"
 #include "yaml_reader.hpp"
 
 namespace duet::io {
@@ -65,6 +68,31 @@ struct UrdfTree {
   std::string file;
   urdf::ModelInterfaceSharedPtr model;
   std::map<std::string, Pose> world_pose;  ///< at q = 0
+  std::vector<fs::path> package_path;      ///< where package:// meshes are looked for
+  /// Hulls of the meshes loaded so far, by resolved file and scale (two arms share them).
+  mutable std::map<std::pair<std::string, std::array<double, 3>>, Shape> hulls;
+
+  Shape meshShape(const urdf::Mesh& mesh, const std::string& link, const std::string& body) const {
+    const std::string where = file + ": link '" + link + "': collision '" + body + "': ";
+    const detail::Resource r =
+        detail::resolveResource(mesh.filename, fs::path(file).parent_path(), package_path);
+    if (!r.error.empty())
+      throw Error(where + "expected a mesh file, got '" + mesh.filename + "' (" + r.error + ")");
+    const std::array<double, 3> scale{mesh.scale.x, mesh.scale.y, mesh.scale.z};
+    for (double v : scale)
+      if (!(std::isfinite(v) && v > 0))
+        throw Error(where + "expected a positive finite mesh scale, got " + std::to_string(v));
+    auto& shape = hulls[{r.path.string(), scale}];
+    if (!shape.hull) {
+      try {
+        shape = Shape::convex(
+            loadConvexHull(r.path.string(), Eigen::Vector3d(scale[0], scale[1], scale[2])));
+      } catch (const Error& e) {
+        throw Error(where + e.what());
+      }
+    }
+    return shape;
+  }
 
   /// World poses of every link, root first (iterative: a chain may be kMaxUrdfLinks deep).
   void computePoses() {
@@ -114,11 +142,15 @@ struct UrdfTree {
         case urdf::Geometry::SPHERE:
           body.shape = Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
           break;
+        case urdf::Geometry::MESH:
+          body.shape = meshShape(static_cast<const urdf::Mesh&>(g), link.name, body.name);
+          break;
         default:
           throw Error(file + ": link '" + link.name + "': collision '" + body.name +
-                      "': expected a box, cylinder or sphere, got a mesh");
+                      "': expected a box, cylinder, sphere or mesh, got another geometry");
       }
-      if (!body.shape.dims.allFinite() || !(body.shape.dims.array() >= 0.0).all())
+      if (body.shape.type != ShapeType::Hull &&
+          (!body.shape.dims.allFinite() || !(body.shape.dims.array() >= 0.0).all()))
         throw Error(file + ": link '" + link.name + "': collision '" + body.name +
                     "': expected finite, non-negative dimensions, got others");
       out.push_back(body);
@@ -126,43 +158,6 @@ struct UrdfTree {
     return out;
   }
 };
-
-/// Checks that the chain follows the UR standard-DH layout and reads its parameters.
-robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
-  auto bad = [&](const std::string& what) -> robot::UrParameters {
-    throw Error(file + ": arm " + arm.name +
-                ": expected a chain in the UR standard-DH layout (ur_kinematics is true), got " +
-                what);
-  };
-  if (arm.dof() != 6) return bad(std::to_string(arm.dof()) + " joints");
-  const double tol = 1e-9;
-  const Eigen::Matrix3d rx90 =
-      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Matrix3d rx_90 = rx90.transpose();
-  const Eigen::Matrix3d id = Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d rotations[6] = {id, rx90, id, id, rx90, rx_90};
-  for (int j = 0; j < 6; ++j) {
-    const auto& joint = arm.joints[static_cast<std::size_t>(j)];
-    if (!joint.axis.isApprox(Eigen::Vector3d::UnitZ(), tol))
-      bad("joint '" + joint.name + "' not turning about its z axis");
-    if (!joint.origin.linear().isApprox(rotations[j], tol))
-      bad("joint '" + joint.name + "' not oriented as standard DH requires");
-  }
-  auto t = [&](int j) { return arm.joints[static_cast<std::size_t>(j)].origin.translation(); };
-  const bool layout = t(0).head<2>().norm() < tol && t(1).norm() < tol &&
-                      std::abs(t(2).y()) + std::abs(t(2).z()) < tol && std::abs(t(3).y()) < tol &&
-                      std::abs(t(4).x()) + std::abs(t(4).z()) < tol &&
-                      std::abs(t(5).x()) + std::abs(t(5).z()) < tol;
-  if (!layout) bad("joint offsets outside the standard DH layout");
-  robot::UrParameters ur;
-  ur.d1 = t(0).z();
-  ur.a2 = t(2).x();
-  ur.a3 = t(3).x();
-  ur.d4 = t(3).z();
-  ur.d5 = -t(4).y();
-  ur.d6 = t(5).y();
-  return ur;
-}
 
 ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& reader,
                  const UrdfTree& tree) {
@@ -355,9 +350,16 @@ ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& r
       arm.self_pairs.emplace_back(a, b);
     }
   }
-  if (const Value* ur = Reader::optional(f, "ur_kinematics"))
-    arm.has_ur_kinematics = reader.boolean(*ur);
-  if (arm.has_ur_kinematics) arm.ur = urParameters(arm, tree.file);
+  // Closed-form IK when the chain is UR-shaped; `ur_kinematics` may insist or refuse.
+  const Value* ur_key = Reader::optional(f, "ur_kinematics");
+  const bool wanted = ur_key ? reader.boolean(*ur_key) : true;
+  std::string why;
+  const auto ur = wanted ? robot::detectUrKinematics(arm, &why) : std::nullopt;
+  if (ur_key && wanted && !ur)
+    reader.fail(ur_key->line, ur_key->path,
+                "a chain in UR's standard DH layout (ur_kinematics: true)", why);
+  arm.has_ur_kinematics = ur.has_value();
+  if (ur) arm.ur = *ur;
   return arm;
 }
 
@@ -391,9 +393,10 @@ int xmlDepth(const std::string& text) {
 
 /// The URDF `text` (`file` names it), at most kMaxUrdfLinks links nested at most kMaxUrdfDepth.
 UrdfTree readUrdf(const std::string& text, const std::string& file, const Reader& reader,
-                  const Value& urdf_node) {
+                  const Value& urdf_node, std::vector<fs::path> package_path) {
   UrdfTree tree;
   tree.file = file;
+  tree.package_path = std::move(package_path);
   // Count the links before urdfdom builds them: its tree building is not linear in them.
   std::size_t links = 0;
   for (std::size_t at = text.find("<link"); at != std::string::npos;
@@ -423,9 +426,10 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
   const std::string file = source.empty() ? "<robot>" : source;
   const Reader reader(file);
   const Value root = reader.document(text, kMaxRobotBytes, "a robot description", "urdf, arms");
-  const Fields f = reader.fields(
-      root, {"name", "urdf", "table_link", "lift_height", "roadmap_size", "roadmap_budget", "arms"},
-      "a robot description");
+  const Fields f = reader.fields(root,
+                                 {"name", "urdf", "table_link", "lift_height", "roadmap_size",
+                                  "roadmap_budget", "package_path", "arms"},
+                                 "a robot description");
 
   RobotModel model;
   model.source = file;
@@ -459,7 +463,13 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
                   inQuotes(urdf_path.string()) + " (no such file)");
     urdf = detail::readTextFile(urdf_path.string(), kMaxRobotBytes, "a URDF file");
   }
-  const UrdfTree tree = readUrdf(urdf, urdf_path.string(), reader, urdf_node);
+  std::vector<std::string> package_dirs;
+  if (const Value* pp = Reader::optional(f, "package_path"))
+    for (const Value& dir : reader.list(*pp, "a list of directories"))
+      package_dirs.push_back(reader.string(dir, "a directory"));
+  const UrdfTree tree =
+      readUrdf(urdf, urdf_path.string(), reader, urdf_node,
+               detail::packageSearchPath(package_dirs, fs::path(file).parent_path()));
 
   const Value& arms = reader.required(f, root, "arms", "the arms (a map with keys R1, R2)");
   const Fields arm_fields = reader.fields(arms, {"R1", "R2"}, "the arms");
@@ -490,13 +500,17 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
     }
   }
 
-  // Cell exclusions: base link bodies vs the link the base is mounted on, plus listed pairs.
+  // Cell exclusions: the bodies rigid with the base (its link and every link no joint moves,
+  // e.g. the official UR's base_link_inertia) vs the link the base is mounted on, plus the
+  // listed pairs.
   for (int i = 0; i < kNumArms; ++i) {
     ArmModel& arm = model.arms[static_cast<std::size_t>(i)];
     const Fields af = reader.fields(*Reader::optional(arm_fields, arm.name), {}, "an arm");
     std::vector<std::pair<std::string, std::string>> pairs;
     const auto base = tree.model->getLink(arm.base_link);
-    if (base->getParent()) pairs.emplace_back(arm.base_link, base->getParent()->name);
+    if (base->getParent())
+      for (const auto& l : arm.links)
+        if (l.joint < 0) pairs.emplace_back(l.name, base->getParent()->name);
     if (const Value* ex = Reader::optional(af, "cell_exclusions")) {
       for (const auto& [arm_link, cell_link] : reader.namePairs(*ex)) {
         if (arm.linkIndex(arm_link.node.Scalar()) < 0)

@@ -14,6 +14,7 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -222,6 +223,14 @@ std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape, double ero
       return std::make_shared<fcl::Capsuled>(shrink(d.x()), d.y());
     case ShapeType::Sphere:
       return std::make_shared<fcl::Sphered>(shrink(d.x()));
+    case ShapeType::Hull: {
+      const auto hull = offsetHull(*shape.hull, -erosion);
+      auto faces = std::make_shared<std::vector<int>>();
+      for (const auto& t : hull->triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+      return std::make_shared<fcl::Convexd>(
+          std::make_shared<std::vector<Eigen::Vector3d>>(hull->vertices),
+          static_cast<int>(hull->triangles.size()), faces);
+    }
   }
   return nullptr;
 }

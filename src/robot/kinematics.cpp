@@ -145,6 +145,9 @@ void urSolutions(const UrParameters& ur, const Eigen::Matrix4d& t06, double sing
   }
 }
 
+bool dampedLeastSquares(const ArmModel& arm, const Pose& target, JointVector& q,
+                        const IkSettings& settings);
+
 bool accepted(const ArmModel& arm, const Pose& target, const JointVector& q, double tol) {
   const PoseError e = poseError(tcpPose(arm, q.data()), target);
   return e.position <= tol && e.rotation <= tol;
@@ -154,10 +157,10 @@ std::vector<JointVector> urInverse(const ArmModel& arm, const Pose& world_T_tcp,
                                    const IkSettings& settings) {
   std::vector<JointVector> result;
   if (arm.dof() != 6 || arm.tip < 0) return result;
-  // DH base = arm base frame; DH frame 6 = frame of the last joint.
+  // DH base = arm base frame turned by base_T_dh; DH frame 6 = frame of the last joint.
   const Pose tip_offset = arm.links[static_cast<std::size_t>(arm.tip)].offset;
-  const Pose dh06 =
-      arm.base_pose.inverse() * world_T_tcp * arm.tip_to_tcp.inverse() * tip_offset.inverse();
+  const Pose dh06 = (arm.base_pose * arm.ur.base_T_dh).inverse() * world_T_tcp *
+                    arm.tip_to_tcp.inverse() * tip_offset.inverse();
   std::vector<std::array<double, 6>> raw;
   raw.reserve(8);
   urSolutions(arm.ur, dh06.matrix(), settings.singular_q6, raw);
@@ -168,7 +171,18 @@ std::vector<JointVector> urInverse(const ArmModel& arm, const Pose& world_T_tcp,
       q[j] = s[static_cast<std::size_t>(j)];
       ok = shiftIntoLimits(q[j], arm.joints[static_cast<std::size_t>(j)].limits);
     }
-    if (!ok || !accepted(arm, world_T_tcp, q, settings.tolerance)) continue;
+    if (!ok) continue;
+    // A description whose angles are rounded (the official URDF's 1.570796327) leaves the
+    // closed form ~1e-10 off its chain: a few Newton steps on the chain itself close the gap.
+    if (!accepted(arm, world_T_tcp, q, settings.tolerance)) {
+      if (!accepted(arm, world_T_tcp, q, 1e-6)) continue;
+      IkSettings polish = settings;
+      polish.numeric_iterations = 8;
+      if (!dampedLeastSquares(arm, world_T_tcp, q, polish)) continue;
+      for (int j = 0; j < 6 && ok; ++j)
+        ok = shiftIntoLimits(q[j], arm.joints[static_cast<std::size_t>(j)].limits);
+      if (!ok || !accepted(arm, world_T_tcp, q, settings.tolerance)) continue;
+    }
     addUnique(result, q, 1e-9);
   }
   return result;
@@ -272,6 +286,67 @@ std::vector<JointVector> inverseKinematics(const ArmModel& arm, const Pose& worl
                                            const IkSettings& settings) {
   return arm.has_ur_kinematics ? urInverse(arm, world_T_tcp, settings)
                                : numericInverse(arm, world_T_tcp, settings);
+}
+
+std::optional<UrParameters> detectUrKinematics(const ArmModel& arm, std::string* why) {
+  const auto no = [&](const std::string& reason) -> std::optional<UrParameters> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
+  if (arm.dof() != 6) return no(std::to_string(arm.dof()) + " joints, not 6");
+  if (arm.tip < 0) return no("no tip link");
+  constexpr double tol = 1e-6;
+  const Eigen::Matrix3d rx90 =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d id = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d rotations[6] = {id, rx90, id, id, rx90, rx90.transpose()};
+  const Eigen::Matrix3d& r0 = arm.joints[0].origin.linear();
+  UrParameters ur;
+  ur.base_T_dh.linear() =
+      Eigen::AngleAxisd(std::atan2(r0(1, 0), r0(0, 0)), Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  const Eigen::Matrix3d dh_r0 = ur.base_T_dh.linear().transpose() * r0;
+  for (int j = 0; j < 6; ++j) {
+    const auto& joint = arm.joints[static_cast<std::size_t>(j)];
+    if ((joint.axis - Eigen::Vector3d::UnitZ()).norm() > tol)
+      return no("joint '" + joint.name + "' not turning about its z axis");
+    const Eigen::Matrix3d& r = j == 0 ? dh_r0 : joint.origin.linear();
+    if ((r - rotations[j]).cwiseAbs().maxCoeff() > tol)
+      return no("joint '" + joint.name + "' not oriented as UR's standard DH layout");
+  }
+  auto t = [&](int j) -> Eigen::Vector3d {
+    const Eigen::Vector3d v = arm.joints[static_cast<std::size_t>(j)].origin.translation();
+    return j == 0 ? Eigen::Vector3d(ur.base_T_dh.linear().transpose() * v) : v;
+  };
+  const bool layout = t(0).head<2>().norm() < tol && t(1).norm() < tol &&
+                      std::abs(t(2).y()) + std::abs(t(2).z()) < tol && std::abs(t(3).y()) < tol &&
+                      std::abs(t(4).x()) + std::abs(t(4).z()) < tol &&
+                      std::abs(t(5).x()) + std::abs(t(5).z()) < tol;
+  if (!layout) return no("joint offsets outside UR's standard DH layout");
+  ur.d1 = t(0).z();
+  ur.a2 = t(2).x();
+  ur.a3 = t(3).x();
+  ur.d4 = t(3).z();
+  ur.d5 = -t(4).y();
+  ur.d6 = t(5).y();
+  // The closed form must find random configurations again on this chain.
+  ArmModel probe = arm;
+  probe.ur = ur;
+  probe.has_ur_kinematics = true;
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 64; ++k) {
+    JointVector q(6);
+    for (int j = 0; j < 6; ++j) {
+      const JointLimits& lim = arm.joints[static_cast<std::size_t>(j)].limits;
+      q[j] = std::uniform_real_distribution<double>(std::max(lim.lower, -M_PI),
+                                                    std::min(lim.upper, M_PI))(rng);
+    }
+    bool found = false;
+    for (const JointVector& s : urInverse(probe, tcpPose(arm, q), IkSettings{}))
+      found |= (nearestEquivalent(arm, s, q) - q).cwiseAbs().maxCoeff() < 1e-6;
+    if (!found) return no("the closed form not reproducing the chain's forward kinematics");
+  }
+  return ur;
 }
 
 bool withinLimits(const ArmModel& arm, const JointVector& q) {

@@ -1,10 +1,46 @@
 #include "replay_geometry.hpp"
 
+#include <fcl/geometry/shape/convex.h>
 #include <algorithm>
 #include <cmath>
+
 #include <set>
 
 namespace duet::validate::detail {
+
+namespace {
+
+/// The hull grown by `grow`: its vertices pushed away from the centroid c by the factor
+/// 1 + grow / h, h the smallest distance from c to a face plane. Every face plane then moves
+/// out by at least `grow`, so the result contains the hull's Minkowski sum with a ball of
+/// radius `grow`; for grow < 0 no face moves in by more than -grow.
+std::shared_ptr<fcl::CollisionGeometryd> grownHull(const ConvexHull& hull, double grow) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& v : hull.vertices) c += v;
+  c /= static_cast<double>(hull.vertices.size());
+  double h = 1e300, h_far = 0.0;
+  for (const auto& t : hull.triangles) {
+    const Eigen::Vector3d& p0 = hull.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (hull.vertices[static_cast<std::size_t>(t[1])] - p0)
+                                  .cross(hull.vertices[static_cast<std::size_t>(t[2])] - p0);
+    const double len = n.norm();
+    if (len > 0) {
+      h = std::min(h, n.dot(p0 - c) / len);
+      h_far = std::max(h_far, n.dot(p0 - c) / len);
+    }
+  }
+  const double f = grow >= 0 ? 1.0 + grow / h : std::max(0.5, 1.0 + grow / h_far);
+  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>();
+  for (const auto& v : hull.vertices) vertices->push_back(c + f * (v - c));
+  auto faces = std::make_shared<std::vector<int>>();
+  for (const auto& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  auto out =
+      std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+  out->computeLocalAABB();
+  return out;
+}
+
+}  // namespace
 
 std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Shape& s, double grow) {
   constexpr double kMin = 1e-4;
@@ -21,6 +57,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Shape& s, double grow) 
       return std::make_shared<fcl::Capsuled>(std::max(kMin, d.x() + grow), d.y());
     case ShapeType::Sphere:
       return std::make_shared<fcl::Sphered>(std::max(kMin, d.x() + grow));
+    case ShapeType::Hull:
+      return grownHull(*s.hull, grow);
   }
   return nullptr;
 }
@@ -36,6 +74,11 @@ double boundingRadius(const Shape& s) {
       return d.x() + 0.5 * d.y();
     case ShapeType::Sphere:
       return d.x();
+    case ShapeType::Hull: {
+      double r = 0.0;
+      for (const auto& v : s.hull->vertices) r = std::max(r, v.norm());
+      return r;
+    }
   }
   return 0.0;
 }

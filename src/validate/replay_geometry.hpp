@@ -18,7 +18,8 @@ namespace duet::validate::detail {
 /// or cylinder grown this way contains the shape's Minkowski sum with a ball of that radius.
 std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Shape& s, double grow);
 
-/// Radius of a sphere around the shape's centre that contains it.
+/// Radius of a sphere about the shape frame's origin that contains the shape (a primitive's
+/// centre).
 double boundingRadius(const Shape& s);
 
 /// One collision shape placed in the world. Spheres and capsules also keep their segment (a

@@ -40,8 +40,18 @@ json vector(const Eigen::VectorXd& v) {
 }
 
 json shape(const Shape& s) {
-  static const char* kNames[] = {"box", "cylinder", "capsule", "sphere"};
-  return {{"type", kNames[static_cast<int>(s.type)]}, {"dims", vector(s.dims)}};
+  static const char* kNames[] = {"box", "cylinder", "capsule", "sphere", "hull"};
+  json out = {{"type", kNames[static_cast<int>(s.type)]}, {"dims", vector(s.dims)}};
+  if (s.type == ShapeType::Hull) {
+    json v = json::array(), t = json::array();
+    for (const auto& p : s.hull->vertices)
+      for (int k = 0; k < 3; ++k) v.push_back(p[k]);
+    for (const auto& tri : s.hull->triangles)
+      for (int k : tri) t.push_back(k);
+    out["vertices"] = std::move(v);
+    out["triangles"] = std::move(t);
+  }
+  return out;
 }
 
 json object(const scene::Object& o) {

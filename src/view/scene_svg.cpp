@@ -84,6 +84,9 @@ Outline outline(const Shape& shape, const Pose& pose, const Projector& project) 
   const Eigen::Vector3d& d = shape.dims;
   std::vector<Eigen::Vector3d> pts;
   switch (shape.type) {
+    case ShapeType::Hull:
+      for (const auto& v : shape.hull->vertices) pts.push_back(pose * v);
+      break;
     case ShapeType::Box:
       for (int i = 0; i < 8; ++i)
         pts.push_back(pose * Eigen::Vector3d((i & 1 ? 0.5 : -0.5) * d.x(),

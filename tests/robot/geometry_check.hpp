@@ -30,6 +30,14 @@ inline WorldCapsule enclosingCapsule(const Shape& shape, const Pose& pose) {
     case ShapeType::Sphere:
       c.radius = shape.dims.x();
       break;
+    case ShapeType::Hull: {  // the sphere about the vertices' centroid
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (const auto& v : shape.hull->vertices) centre += v;
+      centre /= static_cast<double>(shape.hull->vertices.size());
+      for (const auto& v : shape.hull->vertices) c.radius = std::max(c.radius, (v - centre).norm());
+      c.a = c.b = pose * centre;
+      return c;
+    }
     case ShapeType::Box: {
       int k = 0;
       shape.dims.maxCoeff(&k);
@@ -118,6 +126,11 @@ inline double lowestZ(const Shape& shape, const Pose& pose) {
              shape.dims.x() * std::sqrt(std::max(0.0, 1.0 - r(2, 2) * r(2, 2)));
     case ShapeType::Sphere:
       return cz - shape.dims.x();
+    case ShapeType::Hull: {
+      double z = 1e300;
+      for (const auto& v : shape.hull->vertices) z = std::min(z, (pose * v).z());
+      return z;
+    }
   }
   return cz;
 }

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "duet/robot/robot_model.hpp"
@@ -43,6 +45,13 @@ struct IkSettings {
 /// Every returned solution reproduces the pose to `settings.tolerance` (checked by FK).
 std::vector<JointVector> inverseKinematics(const ArmModel& arm, const Pose& world_T_tcp,
                                            const IkSettings& settings = {});
+
+/// The UR closed form's parameters when `arm`'s chain is UR-shaped: six joints turning about
+/// their z axes, oriented and offset as UR's standard DH layout (a turn about z before the
+/// first allowed), to 1e-6; and the closed form, run on 64 seeded random configurations,
+/// finds each of them again (FK checked to 1e-9). Otherwise nullopt, with `why` (a phrase:
+/// "joint 'elbow' not turning about its z axis") when given.
+std::optional<UrParameters> detectUrKinematics(const ArmModel& arm, std::string* why = nullptr);
 
 /// True when q is inside the arm's joint limits (to 1e-9 rad).
 bool withinLimits(const ArmModel& arm, const JointVector& q);

@@ -54,6 +54,9 @@ struct ArmJoint {
 /// Standard DH parameters of a UR arm; when present, closed-form IK applies.
 struct UrParameters {
   double d1 = 0.089159, a2 = -0.425, a3 = -0.39225, d4 = 0.10915, d5 = 0.09465, d6 = 0.0823;
+  /// Base link <- DH base frame: a turn about z (the official URDF's base_link is the DH base
+  /// turned by pi).
+  Pose base_T_dh = Pose::Identity();
 };
 
 /// One arm of the cell: its chain from base link to tip (flange), the links it moves (the
@@ -79,7 +82,7 @@ struct ArmModel {
   std::vector<std::pair<int, int>> cell_exclusions;  ///< (body index, cell body index)
   JointVector home;                                  ///< clear of the table
   JointVector drop;                ///< where it releases removed objects, outside the table
-  bool has_ur_kinematics = false;  ///< closed-form IK applies (chain is a UR arm)
+  bool has_ur_kinematics = false;  ///< closed-form IK applies (detectUrKinematics found it)
   UrParameters ur;
 
   int dof() const { return static_cast<int>(joints.size()); }

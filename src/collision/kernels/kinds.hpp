@@ -6,8 +6,9 @@
 
 namespace duet::collision::detail {
 
-/// Round: the shape is its bounding capsule (spheres, capsules).
-enum class Kind { Round, Cylinder, Box };
+/// Round: the shape is its bounding capsule (spheres, capsules). Hull: a convex hull (FCL's
+/// GJK through fcl_pair; no exact kernel).
+enum class Kind { Round, Cylinder, Box, Hull };
 
 inline Kind kindOf(const Body& x) noexcept {
   switch (x.shape().type) {
@@ -15,6 +16,8 @@ inline Kind kindOf(const Body& x) noexcept {
       return Kind::Box;
     case ShapeType::Cylinder:
       return Kind::Cylinder;
+    case ShapeType::Hull:
+      return Kind::Hull;
     default:
       return Kind::Round;
   }
