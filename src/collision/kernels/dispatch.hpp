@@ -17,7 +17,15 @@ inline bool touch(const Body& x, const Body& y, bool broad_phase, fcl_pair::Quer
     if (!x.box.overlaps(y.box)) return false;
     if (kindOf(x) == Kind::Round && kindOf(y) == Kind::Round) return round_round::touch(x, y);
     const double rr = x.bound().radius + y.bound().radius;
-    if (segmentDistanceSquared(x.a, x.b, y.a, y.b) > rr * rr) return false;
+    Eigen::Vector3d cx, cy;
+    const double axes2 = segmentClosestPoints(x.a, x.b, y.a, y.b, cx, cy);
+    if (axes2 > rr * rr) return false;
+    // A hull's capsule can be loose: the axis through the capsules' nearest points may still
+    // separate the shapes themselves (their support functions), which is cheaper than GJK.
+    if ((kindOf(x) == Kind::Hull || kindOf(y) == Kind::Hull) && axes2 > 1e-24) {
+      const Eigen::Vector3d n = (cx - cy) / std::sqrt(axes2);
+      if (-support(x.shape(), x.world(), -n) - support(y.shape(), y.world(), n) > 0.0) return false;
+    }
   }
   return fcl_pair::touch(x, y, q);
 }
