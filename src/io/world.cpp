@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "duet/core/error.hpp"
 #include "duet/execution/timing.hpp"
 #include "duet/grasp/grasps.hpp"
 #include "duet/io/robot_io.hpp"
@@ -37,12 +38,33 @@ std::string robotReference(const scene::Scene& scene) {
   return (std::filesystem::path(scene.source).parent_path() / robot).string();
 }
 
+namespace {
+
+/// Each arm's home and drop must be clear of the table, the cell, the fixed objects, itself and
+/// the other arm at home: a plan starts and ends at home and every removal passes the drop.
+void checkRestConfigurations(collision::CollisionWorld& world, const robot::RobotModel& robot) {
+  for (int a = 0; a < kNumArms; ++a) {
+    const robot::ArmModel& arm = robot.arms[static_cast<std::size_t>(a)];
+    for (const auto& [key, q] :
+         {std::pair<const char*, const JointVector&>{"home", arm.home}, {"drop", arm.drop}}) {
+      if (!world.checkState({a, q}).fixed_collision) continue;
+      throw Error(robot.source + ": key 'arms." + arm.name + "." + key +
+                  "': expected a configuration " +
+                  "clear of the table, the cell, the fixed objects, the arm itself and the other " +
+                  "arm at home, got a collision: " + world.describeFixedCollision({a, q}));
+    }
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<World> loadWorld(scene::Scene scene) {
   auto world = std::make_unique<World>();
   world->scene = std::move(scene);
   world->robot = io::loadRobot(robotReference(world->scene));
   io::checkSceneGeometry(world->scene, world->robot);
   world->collision = std::make_unique<collision::CollisionWorld>(world->robot, world->scene);
+  checkRestConfigurations(*world->collision, world->robot);
   world->known_grasps =
       checkTargetsReachable(*world->collision, world->grasp, &world->unreachable_targets);
   return world;

@@ -84,6 +84,22 @@ sed 's/targets: \[O1, O2\]/targets: [O1, O9]/' "$src/data/scenes/test/design_exa
 expect 2 "$duet" plan "$tmp/unknown_target.yaml"
 one_line_error
 contains "$tmp/err" "O9"
+# A home (and a drop) in collision: the key and the bodies that collide.
+sed -e "s|^urdf: dual_ur5.urdf|urdf: $src/data/robots/dual_ur5.urdf|" \
+  -e 's|home: \[0.5, -2.5, 2.3, -1.37|home: [0.0, 0.3, 0.0, -1.37|' \
+  "$src/data/robots/dual_ur5.yaml" >"$tmp/bad_home.yaml"
+sed "s|^robot:.*|robot: $tmp/bad_home.yaml|" "$src/data/scenes/experiment1.yaml" >"$tmp/bad_home_scene.yaml"
+expect 2 "$duet" plan "$tmp/bad_home_scene.yaml"
+one_line_error
+contains "$tmp/err" "bad_home.yaml: key 'arms.R1.home': expected a configuration clear of"
+contains "$tmp/err" "got a collision: 'R1_upper_arm_capsule' vs cell body 'mount'"
+sed -e "s|^urdf: dual_ur5.urdf|urdf: $src/data/robots/dual_ur5.urdf|" \
+  -e 's|drop: \[-1.85, -1.8, 2.0, -1.77|drop: [-1.5, 0.3, 0.0, -1.77|' \
+  "$src/data/robots/dual_ur5.yaml" >"$tmp/bad_drop.yaml"
+sed "s|^robot:.*|robot: $tmp/bad_drop.yaml|" "$src/data/scenes/experiment1.yaml" >"$tmp/bad_drop_scene.yaml"
+expect 2 "$duet" plan "$tmp/bad_drop_scene.yaml"
+one_line_error
+contains "$tmp/err" "key 'arms.R2.drop': expected a configuration clear of"
 # A target inside the table.
 sed 's/xyz: \[0.55, 0.10, 0.075\]/xyz: [0.55, 0.10, 0.02]/' "$src/data/scenes/test/design_example.yaml" >"$tmp/in_table.yaml"
 expect 2 "$duet" plan "$tmp/in_table.yaml"

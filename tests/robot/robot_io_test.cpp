@@ -103,7 +103,7 @@ TEST(RobotIo, Errors) {
               "bad_yaml.yaml:", "expected valid YAML, got end of sequence flow not found");
   expectError(writeFile("not_map.yaml", "- 1\n- 2\n"), "not_map.yaml:1",
               "expected a robot description (a map with keys name, urdf, table_link, lift_height, "
-              "roadmap_size, roadmap_budget, arms), got a list of 2 items");
+              "roadmap_size, roadmap_budget, package_path, arms), got a list of 2 items");
   expectError(writeFile("no_urdf.yaml", "arms: {}\n"), "no_urdf.yaml:1",
               "key 'urdf': expected a URDF file name, got nothing (missing key)");
   expectError(writeFile("missing_urdf.yaml", "urdf: nothere.urdf\narms: {}\n"),
@@ -113,7 +113,8 @@ TEST(RobotIo, Errors) {
               "key 'urdf': expected a valid URDF, got");
   expectError(writeFile("unknown_key.yaml", description("", "colour: red\n")), "unknown_key.yaml:2",
               "key 'colour': expected a key of a robot description (name, urdf, table_link, "
-              "lift_height, roadmap_size, roadmap_budget, arms), got unknown key 'colour'");
+              "lift_height, roadmap_size, roadmap_budget, package_path, arms), got unknown key "
+              "'colour'");
   expectError(writeFile("roadmap.yaml", description("", "roadmap_size: 2.5\n")), "roadmap.yaml:2",
               "key 'roadmap_size': expected a whole number in [1, 1000000], got '2.5'");
   EXPECT_EQ(
@@ -154,8 +155,9 @@ TEST(RobotIo, Errors) {
                             "ur_kinematics: true, home: [0, 0, 0], drop: [0, 0, 0]}\n"
                             "  R2: {base_link: R2_base_link, tip_link: R2_flange, home: [0, 0, "
                             "0], drop: [0, 0, 0]}\n"),
-              "planar_dual.urdf",
-              "arm R1: expected a chain in the UR standard-DH layout (ur_kinematics is true), got");
+              "planar_ur.yaml:3",
+              "key 'arms.R1.ur_kinematics': expected a chain in UR's standard DH layout "
+              "(ur_kinematics: true), got 3 joints, not 6");
 }
 
 }  // namespace
