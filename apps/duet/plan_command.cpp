@@ -59,6 +59,8 @@ int runPlan(const PlanCommandOptions& options) {
   }
 
   const auto world = loadWorld(options.file);
+  for (const std::string& warning : world->robot.warnings)
+    std::cerr << "duet: warning: " << warning << "\n";
   const PlanRun run = planWorld(*world, PlanOptions{planning::parsePlannerKind(options.planner),
                                                     options.seed, options.optimal, options.budget});
   PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, world->objectNames(),

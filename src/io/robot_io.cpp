@@ -555,6 +555,14 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
                   "its top at z = " + std::to_string(hi.z()));
     model.table = {lo.x(), hi.x(), lo.y(), hi.y(), hi.z() - lo.z()};
   }
+  for (const auto& arm : model.arms) {
+    if (arm.bodies.empty())
+      throw Error(file + ": arm " + arm.name + ": expected collision geometry on its links, got " +
+                  "none (the planner could not keep it off anything)");
+    for (const std::string& gap : arm.geometryGaps())
+      model.warnings.push_back(file + ": arm " + arm.name + ": " + gap +
+                               "; that part of the arm is not collision-checked");
+  }
   return model;
 }
 

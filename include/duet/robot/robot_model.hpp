@@ -87,6 +87,9 @@ struct ArmModel {
 
   int dof() const { return static_cast<int>(joints.size()); }
   std::vector<std::string> jointNames() const;
+  /// What the arm's geometry leaves unchecked, one phrase per joint that moves no collision
+  /// body ("joint 'R1_wrist_2_joint' moves no collision geometry (link R1_wrist_2_link)").
+  std::vector<std::string> geometryGaps() const;
   /// Index into `links` of the link named `link_name`, or -1.
   int linkIndex(const std::string& link_name) const;
 };
@@ -116,6 +119,9 @@ struct RobotModel {
   /// mcr's budget for this cell (optional key `roadmap_budget`, vertices per arm; 0: the
   /// planner's default); `duet plan --budget` overrides it.
   int roadmap_budget = 0;
+  /// What loading noticed and allowed (e.g. a joint that moves no collision geometry), one
+  /// line each, naming the file; the CLI prints them as warnings.
+  std::vector<std::string> warnings;
 
   /// Index of the arm named `name`, or -1.
   int armIndex(const std::string& name) const;
