@@ -1,17 +1,21 @@
 #include "duet/io/robot_io.hpp"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
+#include <urdf_model/model.h>
+#include <urdf_world/types.h>
+
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 
+#include "cell_parts.hpp"
 #include "duet/core/error.hpp"
 #include "duet/io/paths.hpp"
+#include "resource_path.hpp"
+#include "self_collision_cache.hpp"
+#include "srdf.hpp"
 #include "yaml_reader.hpp"
 
 namespace duet::io {
@@ -24,6 +28,7 @@ using robot::RobotModel;
 using CollisionBody = robot::CollisionBody;
 
 using detail::inQuotes;
+using detail::toPose;
 using detail::Value;
 using Fields = std::map<std::string, Value>;
 
@@ -46,25 +51,25 @@ class Reader : public detail::YamlReader {
   }
 };
 
-Pose toPose(const urdf::Pose& p) {
-  Pose out = Pose::Identity();
-  double x = 0, y = 0, z = 0, w = 1;
-  p.rotation.getQuaternion(x, y, z, w);
-  out.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
-  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return out;
-}
-
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-/// The URDF, with every link's world pose at q = 0.
+/// The URDF (a whole-cell URDF, or the cell composed from parts), with every link's world
+/// pose at q = 0.
 struct UrdfTree {
-  std::string file;
+  std::string file;  ///< the whole-cell URDF, or the robot file that composes the cell
   urdf::ModelInterfaceSharedPtr model;
-  std::map<std::string, Pose> world_pose;  ///< at q = 0
+  std::map<std::string, Pose> world_pose;      ///< at q = 0
+  std::map<std::string, std::string> file_of;  ///< link or joint -> part URDF it came from
+  std::vector<fs::path> search;                ///< the package search path
+
+  /// The URDF file that defines link or joint `name`.
+  const std::string& fileOf(const std::string& name) const {
+    const auto found = file_of.find(name);
+    return found != file_of.end() ? found->second : file;
+  }
 
   /// World poses of every link, root first (iterative: a chain may be kMaxUrdfLinks deep).
   void computePoses() {
@@ -127,6 +132,20 @@ struct UrdfTree {
   }
 };
 
+/// A URDF joint type as the URDF spells it.
+std::string jointType(int type) {
+  switch (type) {
+    case urdf::Joint::PRISMATIC:
+      return "a prismatic joint";
+    case urdf::Joint::FLOATING:
+      return "a floating joint";
+    case urdf::Joint::PLANAR:
+      return "a planar joint";
+    default:
+      return "a joint of unknown type";
+  }
+}
+
 /// Checks that the chain follows the UR standard-DH layout and reads its parameters.
 robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
   auto bad = [&](const std::string& what) -> robot::UrParameters {
@@ -164,8 +183,12 @@ robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
   return ur;
 }
 
+/// Link pairs never checked against each other (both orders).
+using LinkPairs = std::set<std::pair<std::string, std::string>>;
+
+/// Arm `arm_name` as robot file `node` describes it; `disabled` are the SRDFs' pairs.
 ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& reader,
-                 const UrdfTree& tree) {
+                 const UrdfTree& tree, const LinkPairs& disabled) {
   const Fields f = reader.fields(
       node,
       {"base_link", "tip_link", "tcp_link", "home", "drop", "ur_kinematics", "max_acceleration",
@@ -209,15 +232,16 @@ ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& r
   for (const auto& joint : chain) {
     if (joint->type == urdf::Joint::FIXED) continue;
     if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS)
-      throw Error(tree.file + ": joint '" + joint->name + "' of arm " + arm_name +
-                  ": expected a revolute, continuous or fixed joint, got another type");
+      throw Error(tree.fileOf(joint->name) + ": joint '" + joint->name + "' of arm " + arm_name +
+                  ": expected a revolute, continuous or fixed joint, got " +
+                  jointType(joint->type));
     robot::ArmJoint j;
     j.name = joint->name;
     j.origin =
         tree.world_pose.at(previous_frame).inverse() * tree.world_pose.at(joint->child_link_name);
     j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
     if (!(j.axis.norm() >= 1e-12) || !j.axis.allFinite())
-      throw Error(tree.file + ": joint '" + joint->name +
+      throw Error(tree.fileOf(joint->name) + ": joint '" + joint->name +
                   "': expected a finite non-zero axis, got " + std::to_string(j.axis.x()) + " " +
                   std::to_string(j.axis.y()) + " " + std::to_string(j.axis.z()));
     j.axis.normalize();
@@ -226,7 +250,7 @@ ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& r
       j.limits.upper = joint->limits->upper;
       if (!std::isfinite(j.limits.lower) || !std::isfinite(j.limits.upper) ||
           j.limits.lower > j.limits.upper)
-        throw Error(tree.file + ": joint '" + joint->name +
+        throw Error(tree.fileOf(joint->name) + ": joint '" + joint->name +
                     "': expected finite limits with lower <= upper, got [" +
                     std::to_string(j.limits.lower) + ", " + std::to_string(j.limits.upper) + "]");
     }
@@ -329,7 +353,7 @@ ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& r
   arm.drop = configuration("drop");
 
   // Self-collision pairs.
-  std::set<std::pair<std::string, std::string>> excluded;
+  LinkPairs excluded = disabled;
   if (const Value* ex = Reader::optional(f, "self_collision_exclusions")) {
     for (const auto& pair : reader.namePairs(*ex)) {
       for (const Value* v : {&pair.first, &pair.second})
@@ -361,57 +385,52 @@ ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& r
   return arm;
 }
 
-/// How deep the elements of XML `text` nest (comments, declarations and CDATA skipped).
-int xmlDepth(const std::string& text) {
-  int depth = 0, max_depth = 0;
-  auto skipTo = [&](std::size_t from, const char* end) {
-    const std::size_t at = text.find(end, from);
-    return at == std::string::npos ? text.size() : at + std::char_traits<char>::length(end);
-  };
-  for (std::size_t i = 0; i < text.size();) {
-    if (text[i] != '<') {
-      ++i;
-    } else if (text.compare(i, 4, "<!--") == 0) {
-      i = skipTo(i + 4, "-->");
-    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
-      i = skipTo(i + 9, "]]>");
-    } else if (text.compare(i, 2, "<?") == 0 || text.compare(i, 2, "<!") == 0) {
-      i = skipTo(i + 2, ">");
-    } else if (text.compare(i, 2, "</") == 0) {
-      --depth;
-      i = skipTo(i + 2, ">");
-    } else {
-      const std::size_t end = skipTo(i + 1, ">");
-      if (end < 2 || text[end - 2] != '/') max_depth = std::max(max_depth, ++depth);
-      i = end;
-    }
-  }
-  return max_depth;
-}
-
-/// The URDF `text` (`file` names it), at most kMaxUrdfLinks links nested at most kMaxUrdfDepth.
-UrdfTree readUrdf(const std::string& text, const std::string& file, const Reader& reader,
-                  const Value& urdf_node) {
+/// The cell's tree: the robot file's `urdf:` (read from its file, or `urdf_text`), its
+/// `parts:` composed onto it (see cell_parts.hpp), and the SRDFs' disabled pairs.
+UrdfTree readCell(const Fields& f, const Value& root, const Reader& reader,
+                  const std::optional<std::string>& urdf_text, LinkPairs& disabled) {
   UrdfTree tree;
-  tree.file = file;
-  // Count the links before urdfdom builds them: its tree building is not linear in them.
-  std::size_t links = 0;
-  for (std::size_t at = text.find("<link"); at != std::string::npos;
-       at = text.find("<link", at + 5))
-    if (at + 5 < text.size() && !std::isalnum(static_cast<unsigned char>(text[at + 5])) &&
-        text[at + 5] != '_' && ++links > kMaxUrdfLinks)
-      reader.fail(urdf_node.line, urdf_node.path,
-                  "a URDF of at most " + std::to_string(kMaxUrdfLinks) + " links", "more");
-  if (xmlDepth(text) > kMaxUrdfDepth)
-    reader.fail(urdf_node.line, urdf_node.path,
-                "a URDF nested at most " + std::to_string(kMaxUrdfDepth) + " deep",
-                "deeper nesting");
-  // urdfdom logs its own errors through console_bridge; Duet reports one line of its own.
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  tree.model = urdf::parseURDF(text);
-  if (!tree.model || !tree.model->getRoot())
-    reader.fail(urdf_node.line, urdf_node.path, "a valid URDF",
-                inQuotes(file) + " (urdfdom rejects it)");
+  tree.file = reader.source();
+  const fs::path base_dir = fs::path(reader.source()).parent_path();
+  const Value* urdf_node = Reader::optional(f, "urdf");
+  const Value* parts = Reader::optional(f, "parts");
+  if (!urdf_node && !parts) reader.required(f, root, "urdf", "a URDF file name (or parts)");
+  if (urdf_node) {
+    fs::path urdf_path = reader.string(*urdf_node, "a URDF file name");
+    if (urdf_path.is_relative()) urdf_path = base_dir / urdf_path;
+    std::string urdf;
+    if (urdf_text) {
+      urdf = *urdf_text;
+    } else {
+      std::error_code ec;
+      if (!fs::is_regular_file(urdf_path, ec))
+        reader.fail(urdf_node->line, urdf_node->path, "an existing URDF file",
+                    inQuotes(urdf_path.string()) + " (no such file)");
+      urdf = detail::readTextFile(urdf_path.string(), kMaxRobotBytes, "a URDF file");
+    }
+    tree.file = urdf_path.string();
+    tree.model = detail::parseUrdfText(urdf, tree.file, reader, *urdf_node);
+  }
+  tree.search = detail::packageSearchPath({}, base_dir);
+  const auto& search = tree.search;
+  if (parts) {
+    auto cell = detail::composeCell(tree.model, *parts, reader, base_dir, search);
+    tree.model = cell.model;
+    tree.file_of = std::move(cell.file_of);
+    if (!urdf_node) tree.file = reader.source();
+    for (const auto& [a, b] : cell.disabled_pairs) disabled.insert({a, b});
+  }
+  if (const Value* srdf = Reader::optional(f, "srdf")) {
+    const std::string uri = reader.string(*srdf, "an SRDF file name");
+    const detail::Resource r = detail::resolveResource(uri, base_dir, search);
+    if (!r.error.empty())
+      reader.fail(srdf->line, srdf->path, "an existing SRDF file",
+                  inQuotes(uri) + " (" + r.error + ")");
+    const std::string text = detail::readTextFile(r.path.string(), kMaxRobotBytes, "an SRDF file");
+    for (const auto& [a, b] : detail::disabledCollisions(text, r.path.string()))
+      disabled.insert({a, b});
+  }
+  for (const auto& [a, b] : LinkPairs(disabled)) disabled.insert({b, a});
   tree.computePoses();
   return tree;
 }
@@ -423,9 +442,11 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
   const std::string file = source.empty() ? "<robot>" : source;
   const Reader reader(file);
   const Value root = reader.document(text, kMaxRobotBytes, "a robot description", "urdf, arms");
-  const Fields f = reader.fields(
-      root, {"name", "urdf", "table_link", "lift_height", "roadmap_size", "roadmap_budget", "arms"},
-      "a robot description");
+  const Fields f =
+      reader.fields(root,
+                    {"name", "urdf", "parts", "srdf", "table_link", "lift_height", "roadmap_size",
+                     "roadmap_budget", "self_collision_sampling", "arms"},
+                    "a robot description");
 
   RobotModel model;
   model.source = file;
@@ -446,20 +467,8 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
     *value = static_cast<int>(n);
   }
 
-  const Value& urdf_node = reader.required(f, root, "urdf", "a URDF file name");
-  fs::path urdf_path = reader.string(urdf_node, "a URDF file name");
-  if (urdf_path.is_relative()) urdf_path = fs::path(file).parent_path() / urdf_path;
-  std::string urdf;
-  if (urdf_text) {
-    urdf = *urdf_text;
-  } else {
-    std::error_code ec;
-    if (!fs::is_regular_file(urdf_path, ec))
-      reader.fail(urdf_node.line, urdf_node.path, "an existing URDF file",
-                  inQuotes(urdf_path.string()) + " (no such file)");
-    urdf = detail::readTextFile(urdf_path.string(), kMaxRobotBytes, "a URDF file");
-  }
-  const UrdfTree tree = readUrdf(urdf, urdf_path.string(), reader, urdf_node);
+  LinkPairs disabled;
+  const UrdfTree tree = readCell(f, root, reader, urdf_text, disabled);
 
   const Value& arms = reader.required(f, root, "arms", "the arms (a map with keys R1, R2)");
   const Fields arm_fields = reader.fields(arms, {"R1", "R2"}, "the arms");
@@ -467,11 +476,22 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
   for (int i = 0; i < kNumArms; ++i) {
     const std::string arm_name = armName(i);
     const Value& arm_node = reader.required(arm_fields, arms, arm_name, "an arm");
-    model.arms[static_cast<std::size_t>(i)] = loadArm(arm_name, arm_node, reader, tree);
+    model.arms[static_cast<std::size_t>(i)] = loadArm(arm_name, arm_node, reader, tree, disabled);
     for (const auto& l : model.arms[static_cast<std::size_t>(i)].links) {
       if (!arm_links.insert(l.name).second)
         reader.fail(arm_node.line, arm_node.path, "an arm with links of its own",
                     "link " + inQuotes(l.name) + " of both arms");
+    }
+  }
+
+  // Sampled self-collision pairs: those in collision in (nearly) every sample are skipped.
+  if (const Value* sampling = Reader::optional(f, "self_collision_sampling")) {
+    const auto settings = detail::readSamplingSettings(reader, *sampling);
+    const fs::path mesh_dir = fs::path(tree.file).parent_path();
+    for (auto& arm : model.arms) {
+      const std::string meshes = detail::meshDigest(*tree.model, arm, mesh_dir, tree.search);
+      const auto sampled = detail::cachedSelfCollisions(arm, settings, meshes);
+      arm.self_pairs = collision::pairsToCheck(arm, settings, sampled.result);
     }
   }
 
@@ -490,13 +510,19 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
     }
   }
 
-  // Cell exclusions: base link bodies vs the link the base is mounted on, plus listed pairs.
+  // Cell exclusions: the bodies rigid with the base vs the link the base is mounted on, the
+  // SRDFs' (arm link, cell link) pairs, and the listed pairs.
   for (int i = 0; i < kNumArms; ++i) {
     ArmModel& arm = model.arms[static_cast<std::size_t>(i)];
     const Fields af = reader.fields(*Reader::optional(arm_fields, arm.name), {}, "an arm");
     std::vector<std::pair<std::string, std::string>> pairs;
     const auto base = tree.model->getLink(arm.base_link);
-    if (base->getParent()) pairs.emplace_back(arm.base_link, base->getParent()->name);
+    if (base->getParent())
+      for (const auto& l : arm.links)
+        if (l.joint < 0) pairs.emplace_back(l.name, base->getParent()->name);
+    for (const auto& [a, b] : disabled)
+      if (arm.linkIndex(a) >= 0 && !arm_links.count(b) && tree.model->getLink(b))
+        pairs.emplace_back(a, b);
     if (const Value* ex = Reader::optional(af, "cell_exclusions")) {
       for (const auto& [arm_link, cell_link] : reader.namePairs(*ex)) {
         if (arm.linkIndex(arm_link.node.Scalar()) < 0)

@@ -102,18 +102,20 @@ TEST(RobotIo, Errors) {
   expectError(writeFile("bad_yaml.yaml", "arms: [1, 2\n"),
               "bad_yaml.yaml:", "expected valid YAML, got end of sequence flow not found");
   expectError(writeFile("not_map.yaml", "- 1\n- 2\n"), "not_map.yaml:1",
-              "expected a robot description (a map with keys name, urdf, table_link, lift_height, "
-              "roadmap_size, roadmap_budget, arms), got a list of 2 items");
+              "expected a robot description (a map with keys name, urdf, parts, srdf, table_link, "
+              "lift_height, roadmap_size, roadmap_budget, self_collision_sampling, arms), got a "
+              "list of 2 items");
   expectError(writeFile("no_urdf.yaml", "arms: {}\n"), "no_urdf.yaml:1",
-              "key 'urdf': expected a URDF file name, got nothing (missing key)");
+              "key 'urdf': expected a URDF file name (or parts), got nothing (missing key)");
   expectError(writeFile("missing_urdf.yaml", "urdf: nothere.urdf\narms: {}\n"),
               "missing_urdf.yaml:1", "key 'urdf': expected an existing URDF file, got");
   writeFile("bad.urdf", "<robot name='x'><link name='a'/><joint/></robot>");
   expectError(writeFile("bad_urdf.yaml", "urdf: bad.urdf\narms: {}\n"), "bad_urdf.yaml:1",
               "key 'urdf': expected a valid URDF, got");
   expectError(writeFile("unknown_key.yaml", description("", "colour: red\n")), "unknown_key.yaml:2",
-              "key 'colour': expected a key of a robot description (name, urdf, table_link, "
-              "lift_height, roadmap_size, roadmap_budget, arms), got unknown key 'colour'");
+              "key 'colour': expected a key of a robot description (name, urdf, parts, srdf, "
+              "table_link, lift_height, roadmap_size, roadmap_budget, self_collision_sampling, "
+              "arms), got unknown key 'colour'");
   expectError(writeFile("roadmap.yaml", description("", "roadmap_size: 2.5\n")), "roadmap.yaml:2",
               "key 'roadmap_size': expected a whole number in [1, 1000000], got '2.5'");
   EXPECT_EQ(
