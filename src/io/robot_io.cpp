@@ -12,7 +12,9 @@
 
 #include "cell_parts.hpp"
 #include "duet/core/error.hpp"
+#include "duet/io/mesh_io.hpp"
 #include "duet/io/paths.hpp"
+#include "duet/robot/kinematics.hpp"
 #include "resource_path.hpp"
 #include "self_collision_cache.hpp"
 #include "srdf.hpp"
@@ -63,12 +65,36 @@ struct UrdfTree {
   urdf::ModelInterfaceSharedPtr model;
   std::map<std::string, Pose> world_pose;      ///< at q = 0
   std::map<std::string, std::string> file_of;  ///< link or joint -> part URDF it came from
-  std::vector<fs::path> search;                ///< the package search path
+  std::vector<fs::path> package_path;          ///< where package:// meshes are looked for
+  /// Hulls of the meshes loaded so far, by resolved file and scale (two arms share them).
+  mutable std::map<std::pair<std::string, std::array<double, 3>>, Shape> hulls;
 
   /// The URDF file that defines link or joint `name`.
   const std::string& fileOf(const std::string& name) const {
     const auto found = file_of.find(name);
     return found != file_of.end() ? found->second : file;
+  }
+
+  Shape meshShape(const urdf::Mesh& mesh, const std::string& link, const std::string& body) const {
+    const std::string where = fileOf(link) + ": link '" + link + "': collision '" + body + "': ";
+    const detail::Resource r =
+        detail::resolveResource(mesh.filename, fs::path(file).parent_path(), package_path);
+    if (!r.error.empty())
+      throw Error(where + "expected a mesh file, got '" + mesh.filename + "' (" + r.error + ")");
+    const std::array<double, 3> scale{mesh.scale.x, mesh.scale.y, mesh.scale.z};
+    for (double v : scale)
+      if (!(std::isfinite(v) && v > 0))
+        throw Error(where + "expected a positive finite mesh scale, got " + std::to_string(v));
+    auto& shape = hulls[{r.path.string(), scale}];
+    if (!shape.hull) {
+      try {
+        shape = Shape::convex(
+            loadConvexHull(r.path.string(), Eigen::Vector3d(scale[0], scale[1], scale[2])));
+      } catch (const Error& e) {
+        throw Error(where + e.what());
+      }
+    }
+    return shape;
   }
 
   /// World poses of every link, root first (iterative: a chain may be kMaxUrdfLinks deep).
@@ -119,12 +145,16 @@ struct UrdfTree {
         case urdf::Geometry::SPHERE:
           body.shape = Shape::sphere(static_cast<const urdf::Sphere&>(g).radius);
           break;
+        case urdf::Geometry::MESH:
+          body.shape = meshShape(static_cast<const urdf::Mesh&>(g), link.name, body.name);
+          break;
         default:
-          throw Error(file + ": link '" + link.name + "': collision '" + body.name +
-                      "': expected a box, cylinder or sphere, got a mesh");
+          throw Error(fileOf(link.name) + ": link '" + link.name + "': collision '" + body.name +
+                      "': expected a box, cylinder, sphere or mesh, got another geometry");
       }
-      if (!body.shape.dims.allFinite() || !(body.shape.dims.array() >= 0.0).all())
-        throw Error(file + ": link '" + link.name + "': collision '" + body.name +
+      if (body.shape.type != ShapeType::Hull &&
+          (!body.shape.dims.allFinite() || !(body.shape.dims.array() >= 0.0).all()))
+        throw Error(fileOf(link.name) + ": link '" + link.name + "': collision '" + body.name +
                     "': expected finite, non-negative dimensions, got others");
       out.push_back(body);
     }
@@ -144,43 +174,6 @@ std::string jointType(int type) {
     default:
       return "a joint of unknown type";
   }
-}
-
-/// Checks that the chain follows the UR standard-DH layout and reads its parameters.
-robot::UrParameters urParameters(const ArmModel& arm, const std::string& file) {
-  auto bad = [&](const std::string& what) -> robot::UrParameters {
-    throw Error(file + ": arm " + arm.name +
-                ": expected a chain in the UR standard-DH layout (ur_kinematics is true), got " +
-                what);
-  };
-  if (arm.dof() != 6) return bad(std::to_string(arm.dof()) + " joints");
-  const double tol = 1e-9;
-  const Eigen::Matrix3d rx90 =
-      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Matrix3d rx_90 = rx90.transpose();
-  const Eigen::Matrix3d id = Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d rotations[6] = {id, rx90, id, id, rx90, rx_90};
-  for (int j = 0; j < 6; ++j) {
-    const auto& joint = arm.joints[static_cast<std::size_t>(j)];
-    if (!joint.axis.isApprox(Eigen::Vector3d::UnitZ(), tol))
-      bad("joint '" + joint.name + "' not turning about its z axis");
-    if (!joint.origin.linear().isApprox(rotations[j], tol))
-      bad("joint '" + joint.name + "' not oriented as standard DH requires");
-  }
-  auto t = [&](int j) { return arm.joints[static_cast<std::size_t>(j)].origin.translation(); };
-  const bool layout = t(0).head<2>().norm() < tol && t(1).norm() < tol &&
-                      std::abs(t(2).y()) + std::abs(t(2).z()) < tol && std::abs(t(3).y()) < tol &&
-                      std::abs(t(4).x()) + std::abs(t(4).z()) < tol &&
-                      std::abs(t(5).x()) + std::abs(t(5).z()) < tol;
-  if (!layout) bad("joint offsets outside the standard DH layout");
-  robot::UrParameters ur;
-  ur.d1 = t(0).z();
-  ur.a2 = t(2).x();
-  ur.a3 = t(3).x();
-  ur.d4 = t(3).z();
-  ur.d5 = -t(4).y();
-  ur.d6 = t(5).y();
-  return ur;
 }
 
 /// Link pairs never checked against each other (both orders).
@@ -379,9 +372,16 @@ ArmModel loadArm(const std::string& arm_name, const Value& node, const Reader& r
       arm.self_pairs.emplace_back(a, b);
     }
   }
-  if (const Value* ur = Reader::optional(f, "ur_kinematics"))
-    arm.has_ur_kinematics = reader.boolean(*ur);
-  if (arm.has_ur_kinematics) arm.ur = urParameters(arm, tree.file);
+  // Closed-form IK when the chain is UR-shaped; `ur_kinematics` may insist or refuse.
+  const Value* ur_key = Reader::optional(f, "ur_kinematics");
+  const bool wanted = ur_key ? reader.boolean(*ur_key) : true;
+  std::string why;
+  const auto ur = wanted ? robot::detectUrKinematics(arm, &why) : std::nullopt;
+  if (ur_key && wanted && !ur)
+    reader.fail(ur_key->line, ur_key->path,
+                "a chain in UR's standard DH layout (ur_kinematics: true)", why);
+  arm.has_ur_kinematics = ur.has_value();
+  if (ur) arm.ur = *ur;
   return arm;
 }
 
@@ -411,8 +411,12 @@ UrdfTree readCell(const Fields& f, const Value& root, const Reader& reader,
     tree.file = urdf_path.string();
     tree.model = detail::parseUrdfText(urdf, tree.file, reader, *urdf_node);
   }
-  tree.search = detail::packageSearchPath({}, base_dir);
-  const auto& search = tree.search;
+  std::vector<std::string> package_dirs;
+  if (const Value* pp = Reader::optional(f, "package_path"))
+    for (const Value& dir : reader.list(*pp, "a list of directories"))
+      package_dirs.push_back(reader.string(dir, "a directory"));
+  tree.package_path = detail::packageSearchPath(package_dirs, base_dir);
+  const auto& search = tree.package_path;
   if (parts) {
     auto cell = detail::composeCell(tree.model, *parts, reader, base_dir, search);
     tree.model = cell.model;
@@ -445,7 +449,7 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
   const Fields f =
       reader.fields(root,
                     {"name", "urdf", "parts", "srdf", "table_link", "lift_height", "roadmap_size",
-                     "roadmap_budget", "self_collision_sampling", "arms"},
+                     "roadmap_budget", "package_path", "self_collision_sampling", "arms"},
                     "a robot description");
 
   RobotModel model;
@@ -489,7 +493,7 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
     const auto settings = detail::readSamplingSettings(reader, *sampling);
     const fs::path mesh_dir = fs::path(tree.file).parent_path();
     for (auto& arm : model.arms) {
-      const std::string meshes = detail::meshDigest(*tree.model, arm, mesh_dir, tree.search);
+      const std::string meshes = detail::meshDigest(*tree.model, arm, mesh_dir, tree.package_path);
       const auto sampled = detail::cachedSelfCollisions(arm, settings, meshes);
       arm.self_pairs = collision::pairsToCheck(arm, settings, sampled.result);
     }
@@ -510,8 +514,9 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
     }
   }
 
-  // Cell exclusions: the bodies rigid with the base vs the link the base is mounted on, the
-  // SRDFs' (arm link, cell link) pairs, and the listed pairs.
+  // Cell exclusions: the bodies rigid with the base (its link and every link no joint moves,
+  // e.g. the official UR's base_link_inertia) vs the link the base is mounted on, the SRDFs'
+  // (arm link, cell link) pairs, and the listed pairs.
   for (int i = 0; i < kNumArms; ++i) {
     ArmModel& arm = model.arms[static_cast<std::size_t>(i)];
     const Fields af = reader.fields(*Reader::optional(arm_fields, arm.name), {}, "an arm");
