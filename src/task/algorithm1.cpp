@@ -1,5 +1,7 @@
-// The paper's Algorithm 1 (IV-C): G grown greedily by root cost, the backtracking search over G
-// after every expansion, the action set SA of the cheapest joint solution.
+// The paper's Algorithm 1 (IV-C), "Main": G grown greedily by root cost, the backtracking search
+// over G (backtracking.cpp) after every expansion, the action set SA of the cheapest joint
+// solution, taskDistribution (task_distribution.cpp). Comments "Alg. 1 l. N" cite the lines of
+// the paper's listing that the code below them implements.
 #include <deque>
 #include <set>
 
@@ -7,161 +9,6 @@
 
 namespace duet::task::detail {
 namespace {
-
-/// The backtracking search over G for a set of targets with fixed grasp arms: which arcs have a
-/// solution, and the removals each node's cheapest solution needs.
-class Backtracking {
- public:
-  Backtracking(const ManipulationTaskGraph& graph, const TaskProblem& problem,
-               const std::map<ObjectId, ArmId>& grasp_arm)
-      : graph_(graph), problem_(problem), grasp_arm_(grasp_arm) {
-    usable_.fill({-1, -1});
-    have_set_.reset();
-  }
-
-  /// The arc of robot r from `x` has a solution: Free, or Blocked with every child solved.
-  bool arcUsable(ObjectId x, ArmId r) {
-    signed char& memo = usable_[x][r];
-    if (memo >= 0) return memo == 1;
-    memo = 0;  // the live arcs form a DAG; this only guards against misuse
-    const GraphNode& n = graph_.node(x);
-    bool ok = false;
-    if (n.state[r] == RobotState::Free) {
-      ok = true;
-    } else if (n.state[r] == RobotState::Blocked) {
-      ok = true;
-      for (ObjectId c : members(n.blocking_set[r])) {
-        if (isTarget(problem_, c)) {
-          auto it = grasp_arm_.find(c);
-          if (it == grasp_arm_.end() || it->second == r || !arcUsable(c, it->second)) ok = false;
-        } else if (!solvable(c)) {
-          ok = false;
-        }
-        if (!ok) break;
-      }
-    }
-    memo = ok ? 1 : 0;
-    return ok;
-  }
-
-  bool solvable(ObjectId x) {
-    for (ArmId r = 0; r < kNumArms; ++r)
-      if (arcUsable(x, r)) return true;
-    return false;
-  }
-
-  /// Removals needed by the arc of robot r from `x` (its non-target children and theirs).
-  ObjectSet arcRemovals(ObjectId x, ArmId r) {
-    ObjectSet out;
-    for (ObjectId c : members(graph_.node(x).blocking_set[r]))
-      if (!isTarget(problem_, c)) out |= removalSet(c);
-    return out;
-  }
-
-  /// `x` and the removals of its cheapest usable arc (ties: lowest arm). x must be solvable.
-  const ObjectSet& removalSet(ObjectId x) {
-    if (have_set_.test(x)) return set_[x];
-    std::optional<ObjectSet> best;
-    for (ArmId r = 0; r < kNumArms; ++r) {
-      if (!arcUsable(x, r)) continue;
-      ObjectSet s = arcRemovals(x, r);
-      if (!best || s.count() < best->count()) best = s;
-    }
-    ObjectSet out = best.value_or(ObjectSet{});
-    out.set(x);
-    set_[x] = out;
-    have_set_.set(x);
-    return set_[x];
-  }
-
- private:
-  const ManipulationTaskGraph& graph_;
-  const TaskProblem& problem_;
-  const std::map<ObjectId, ArmId>& grasp_arm_;
-  std::array<std::array<signed char, kNumArms>, kMaxObjects> usable_;
-  std::array<ObjectSet, kMaxObjects> set_;
-  ObjectSet have_set_;
-};
-
-struct JointSolution {
-  bool ok = false;
-  std::map<ObjectId, ArmId> grasp_arm;
-  ObjectSet removals;
-};
-
-void enumerateAssignments(const TaskProblem& problem, const std::vector<ObjectId>& targets,
-                          std::size_t i, std::map<ObjectId, ArmId>& current,
-                          std::vector<std::map<ObjectId, ArmId>>& out) {
-  if (i == targets.size()) {
-    out.push_back(current);
-    return;
-  }
-  const ObjectId t = targets[i];
-  for (ArmId r = 0; r < kNumArms; ++r) {
-    auto it = problem.assign.find(t);
-    if (it != problem.assign.end() && it->second != r) continue;
-    bool used = false;
-    for (const auto& [other, arm] : current) used = used || arm == r;
-    if (used) continue;
-    current[t] = r;
-    enumerateAssignments(problem, targets, i + 1, current, out);
-    current.erase(t);
-  }
-}
-
-/// The joint solution for `targets` with the fewest removals over the grasp-arm assignments
-/// (ties: the first assignment in order, R1 before R2 for the first target).
-JointSolution solveJointly(const ManipulationTaskGraph& graph, const TaskProblem& problem,
-                           const std::vector<ObjectId>& targets) {
-  std::vector<std::map<ObjectId, ArmId>> assignments;
-  std::map<ObjectId, ArmId> current;
-  enumerateAssignments(problem, targets, 0, current, assignments);
-  JointSolution best;
-  for (const auto& g : assignments) {
-    bool explored = true;
-    for (ObjectId t : targets) explored = explored && graph.explored(t);
-    if (!explored) continue;
-    Backtracking search(graph, problem, g);
-    bool ok = true;
-    ObjectSet removals;
-    for (ObjectId t : targets) {
-      if (!search.arcUsable(t, g.at(t))) {
-        ok = false;
-        break;
-      }
-      removals |= search.arcRemovals(t, g.at(t));
-    }
-    if (ok && (!best.ok || removals.count() < best.removals.count())) {
-      best.ok = true;
-      best.grasp_arm = g;
-      best.removals = removals;
-    }
-  }
-  return best;
-}
-
-/// SA for a joint solution: every removal with the arms whose arc is usable and needs nothing
-/// beyond the solution's removals (and grasped targets), then the grasps.
-std::vector<SequenceAction> actionSet(const ManipulationTaskGraph& graph,
-                                      const TaskProblem& problem, const JointSolution& solution) {
-  Backtracking search(graph, problem, solution.grasp_arm);
-  ObjectSet target_set;
-  for (ObjectId t : problem.targets) target_set.set(t);
-  std::vector<SequenceAction> sa;
-  for (ObjectId x : members(solution.removals)) {
-    SequenceAction a{x, ActionKind::Remove, {}};
-    for (ArmId r = 0; r < kNumArms; ++r)
-      a.arms[r] = search.arcUsable(x, r) &&
-                  isSubset(graph.node(x).blocking_set[r] & ~target_set, solution.removals);
-    sa.push_back(a);
-  }
-  for (ObjectId t : problem.targets) {
-    SequenceAction a{t, ActionKind::Grasp, {}};
-    a.arms[solution.grasp_arm.at(t)] = true;
-    sa.push_back(a);
-  }
-  return sa;
-}
 
 std::string joinNames(const std::vector<ObjectId>& objects, const planning::MotionPlanner& p) {
   std::string out;
@@ -230,11 +77,15 @@ std::string failureReason(const ManipulationTaskGraph& graph, const TaskProblem&
 
 Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem,
                     ManipulationTaskGraph& graph) {
+  // Alg. 1 l. 1: SA, TS <- {} (l. 2, G with the targets SG as roots, is makeGraph's).
   Plan plan;
   plan.search = "algorithm1";
+  // Alg. 1 l. 3: select a target from SG (in the given order). A target whose search is
+  // exhausted is deferred once behind the others (it may wait on a later target): Duet's.
   std::deque<ObjectId> queue(problem.targets.begin(), problem.targets.end());
   std::vector<ObjectId> taken;
   std::set<ObjectId> deferred;
+  // Alg. 1 l. 4: while target != {}.
   while (!queue.empty()) {
     const ObjectId target = queue.front();
     queue.pop_front();
@@ -242,16 +93,27 @@ Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem
     active.push_back(target);
     bool solved = false;
     while (true) {
+      // Alg. 1 l. 17-19: find a solution from O_aux to the target (the backtracking search),
+      // here after every expansion: a node whose children were solved for an earlier target
+      // needs no new Free node.
       if (solveJointly(graph, problem, active).ok) {
         solved = true;
         break;
       }
       if (graph.dead(target)) break;
+      // Alg. 1 l. 5: select an unexplored node O_aux with root = target (least root cost).
       const std::optional<ObjectId> next = graph.nextUnexplored(target);
+      // Alg. 1 l. 6, 24-26: none left: no solution for the target.
       if (!next) break;
+      // Alg. 1 l. 7-8: the motion plan P_ij of every robot R_j for O_aux; l. 9-16: its
+      // blocking sets' objects become children of O_aux or, already in G, are updated unless
+      // they make a loop; l. 22-23: a node Null for every robot updates its parents
+      // (ManipulationTaskGraph::expand).
       graph.expand(*next, queryObject(planner, problem, *next, plan.stats));
     }
     if (solved) {
+      // Alg. 1 l. 20-21: the solution joins SA (the targets taken so far are solved jointly);
+      // select a new target.
       taken.push_back(target);
       continue;
     }
@@ -260,11 +122,13 @@ Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem
       queue.push_back(target);
       continue;
     }
+    // Alg. 1 l. 25-26: error: no solution for the target; break.
     plan.status = PlanStatus::NoSolution;
     plan.reason = failureReason(graph, problem, taken, target, planner);
     plan.graph = graph.nodes();
     return plan;
   }
+  // Alg. 1 l. 27-28: a solution for each target in SG: TS <- taskDistribution(G, SA).
   const JointSolution solution = solveJointly(graph, problem, taken);
   const std::vector<SequenceAction> sa = actionSet(graph, problem, solution);
   DistributionResult distribution = taskDistribution(graph, sa);
@@ -274,6 +138,7 @@ Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem
     plan.reason = "taskDistribution: " + distribution.reason;
     return plan;
   }
+  // Alg. 1 l. 29: return TS.
   plan.status = PlanStatus::Solved;
   plan.steps = std::move(distribution.steps);
   return plan;

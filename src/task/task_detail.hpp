@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,26 @@ ManipulationTaskGraph makeGraph(const planning::MotionPlanner& planner, const Ta
 /// Algorithm 1 on `graph` (fresh from makeGraph), which it grows; Plan::search "algorithm1".
 Plan planAlgorithm1(planning::MotionPlanner& planner, const TaskProblem& problem,
                     ManipulationTaskGraph& graph);
+
+/// The paper's backtracking search (IV-C, Algorithm 1 l. 18-19) for targets with fixed grasp
+/// arms, over every assignment of distinct arms (backtracking.cpp): the joint solution with the
+/// fewest removals.
+struct JointSolution {
+  bool ok = false;
+  std::map<ObjectId, ArmId> grasp_arm;
+  ObjectSet removals;
+};
+
+/// The joint solution for `targets` with the fewest removals over the grasp-arm assignments
+/// (ties: the first assignment in order, R1 before R2 for the first target); ok false when
+/// none has a solution in G.
+JointSolution solveJointly(const ManipulationTaskGraph& graph, const TaskProblem& problem,
+                           const std::vector<ObjectId>& targets);
+
+/// SA for a joint solution (Algorithm 1 l. 20): every removal with the arms whose arc is usable
+/// and needs nothing beyond the solution's removals (and grasped targets), then the grasps.
+std::vector<SequenceAction> actionSet(const ManipulationTaskGraph& graph,
+                                      const TaskProblem& problem, const JointSolution& solution);
 
 /// What the complete backtracking found: grasp arms and removals with their arms.
 struct CompleteSearchResult {

@@ -16,6 +16,7 @@ Action makeAction(const ManipulationTaskGraph& graph, ArmId arm, ObjectId object
 
 }  // namespace
 
+// Alg. 1 l. 28: TS <- taskDistribution(G, SA) (IV-C).
 DistributionResult taskDistribution(const ManipulationTaskGraph& graph,
                                     const std::vector<SequenceAction>& sa) {
   DistributionResult result;

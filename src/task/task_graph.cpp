@@ -108,7 +108,8 @@ void ManipulationTaskGraph::expand(ObjectId object,
       states[r] = RobotState::Free;
     } else {
       states[r] = RobotState::Blocked;
-      // Loop detection (IV-C): an object that must go first but already precedes `object`.
+      // Alg. 1 l. 11-12, loop detection (IV-C): an object that must go first but already
+      // precedes `object`.
       for (ObjectId c : members(a.blocking_set)) {
         if (c == object || (contains(c) && reaches(c, object))) {
           states[r] = RobotState::Null;
@@ -118,6 +119,7 @@ void ManipulationTaskGraph::expand(ObjectId object,
       }
     }
   }
+  // Alg. 1 l. 10, 14-15: each obstacle not yet in G is added as a child.
   for (int r = 0; r < kNumArms; ++r) {
     if (states[r] != RobotState::Blocked) continue;
     for (ObjectId c : members(answers[r].blocking_set)) addNode(c);
@@ -130,6 +132,8 @@ void ManipulationTaskGraph::expand(ObjectId object,
     e.node.blocking_set[r] = answers[r].reachable ? answers[r].blocking_set : ObjectSet{};
     e.node.null_reason[r] = reasons[r];
   }
+  // Alg. 1 l. 22-23: a node Null for every robot updates its parents; l. 13, 16: the
+  // properties (roots, root costs, local costs) of every node.
   propagateNull();
   recompute();
 }

@@ -116,6 +116,7 @@ std::string describeNullArcs(const GraphNode& node) {
   return out;
 }
 
+// Alg. 1 l. 2: create G with the target objects SG as roots.
 ManipulationTaskGraph makeGraph(const planning::MotionPlanner& planner,
                                 const TaskProblem& problem) {
   return ManipulationTaskGraph(problem.targets,

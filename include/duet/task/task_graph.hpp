@@ -9,9 +9,29 @@
 #include <vector>
 
 #include "duet/planning/motion_planner.hpp"
-#include "duet/task/plan.hpp"
 
 namespace duet::task {
+
+/// A robot's state at a node of the manipulation task graph (paper IV-A).
+enum class RobotState {
+  Empty,    ///< no path computed yet
+  Null,     ///< cannot reach the object, or using the arc would create a loop
+  Free,     ///< a path with an empty blocking set
+  Blocked,  ///< a path whose blocking set is not empty
+};
+
+/// One node of the manipulation task graph G (paper IV-A, Fig. 1(a)), as plain data.
+struct GraphNode {
+  ObjectId object = -1;                           ///< the node's id: the object it represents
+  std::vector<ObjectId> roots;                    ///< root id(s): the targets it serves
+  std::map<ObjectId, int> root_cost;              ///< per root: objects to remove up to the root
+  std::array<int, kNumArms> local_cost{};         ///< per robot: its siblings under the same arc
+  std::array<RobotState, kNumArms> state{};       ///< per robot
+  std::array<ObjectSet, kNumArms> blocking_set;   ///< per robot: SO_ij (children of the arc)
+  std::array<std::string, kNumArms> null_reason;  ///< why Null ("unreachable", "loop via O2")
+  std::vector<ObjectId> parents;                  ///< nodes whose blocking set holds this one
+  bool is_target = false;                         ///< a root of G (a target object)
+};
 
 /// What the motion planner said about one (object, arm) pair, as the graph records it.
 struct ArcAnswer {

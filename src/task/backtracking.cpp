@@ -1,6 +1,10 @@
-// The complete searches behind TaskSettings::complete: the backtracking over arm choices, and
-// the removal closure that decides in polynomial time when the backtracking's budget runs out.
+// The backtracking searches over the manipulation task graph G: the paper's (IV-C; Algorithm 1
+// l. 18-20: a solution from the explored node up to the target, and the action set SA it
+// gives), and the complete backtracking over arm choices behind TaskSettings::complete
+// (Plan::search "backtracking"), which decides when Algorithm 1 finds nothing; past its budget
+// the removal closure decides (removal_closure.cpp).
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -9,6 +13,155 @@
 #include "task_detail.hpp"
 
 namespace duet::task::detail {
+namespace {
+
+/// The backtracking search over G for a set of targets with fixed grasp arms: which arcs have a
+/// solution, and the removals each node's cheapest solution needs.
+class Backtracking {
+ public:
+  Backtracking(const ManipulationTaskGraph& graph, const TaskProblem& problem,
+               const std::map<ObjectId, ArmId>& grasp_arm)
+      : graph_(graph), problem_(problem), grasp_arm_(grasp_arm) {
+    usable_.fill({-1, -1});
+    have_set_.reset();
+  }
+
+  /// The arc of robot r from `x` has a solution: Free, or Blocked with every child solved.
+  bool arcUsable(ObjectId x, ArmId r) {
+    signed char& memo = usable_[x][r];
+    if (memo >= 0) return memo == 1;
+    memo = 0;  // the live arcs form a DAG; this only guards against misuse
+    const GraphNode& n = graph_.node(x);
+    bool ok = false;
+    if (n.state[r] == RobotState::Free) {
+      ok = true;
+    } else if (n.state[r] == RobotState::Blocked) {
+      ok = true;
+      for (ObjectId c : members(n.blocking_set[r])) {
+        if (isTarget(problem_, c)) {
+          auto it = grasp_arm_.find(c);
+          if (it == grasp_arm_.end() || it->second == r || !arcUsable(c, it->second)) ok = false;
+        } else if (!solvable(c)) {
+          ok = false;
+        }
+        if (!ok) break;
+      }
+    }
+    memo = ok ? 1 : 0;
+    return ok;
+  }
+
+  bool solvable(ObjectId x) {
+    for (ArmId r = 0; r < kNumArms; ++r)
+      if (arcUsable(x, r)) return true;
+    return false;
+  }
+
+  /// Removals needed by the arc of robot r from `x` (its non-target children and theirs).
+  ObjectSet arcRemovals(ObjectId x, ArmId r) {
+    ObjectSet out;
+    for (ObjectId c : members(graph_.node(x).blocking_set[r]))
+      if (!isTarget(problem_, c)) out |= removalSet(c);
+    return out;
+  }
+
+  /// `x` and the removals of its cheapest usable arc (ties: lowest arm). x must be solvable.
+  const ObjectSet& removalSet(ObjectId x) {
+    if (have_set_.test(x)) return set_[x];
+    std::optional<ObjectSet> best;
+    for (ArmId r = 0; r < kNumArms; ++r) {
+      if (!arcUsable(x, r)) continue;
+      ObjectSet s = arcRemovals(x, r);
+      if (!best || s.count() < best->count()) best = s;
+    }
+    ObjectSet out = best.value_or(ObjectSet{});
+    out.set(x);
+    set_[x] = out;
+    have_set_.set(x);
+    return set_[x];
+  }
+
+ private:
+  const ManipulationTaskGraph& graph_;
+  const TaskProblem& problem_;
+  const std::map<ObjectId, ArmId>& grasp_arm_;
+  std::array<std::array<signed char, kNumArms>, kMaxObjects> usable_;
+  std::array<ObjectSet, kMaxObjects> set_;
+  ObjectSet have_set_;
+};
+
+void enumerateAssignments(const TaskProblem& problem, const std::vector<ObjectId>& targets,
+                          std::size_t i, std::map<ObjectId, ArmId>& current,
+                          std::vector<std::map<ObjectId, ArmId>>& out) {
+  if (i == targets.size()) {
+    out.push_back(current);
+    return;
+  }
+  const ObjectId t = targets[i];
+  for (ArmId r = 0; r < kNumArms; ++r) {
+    auto it = problem.assign.find(t);
+    if (it != problem.assign.end() && it->second != r) continue;
+    bool used = false;
+    for (const auto& [other, arm] : current) used = used || arm == r;
+    if (used) continue;
+    current[t] = r;
+    enumerateAssignments(problem, targets, i + 1, current, out);
+    current.erase(t);
+  }
+}
+
+}  // namespace
+
+JointSolution solveJointly(const ManipulationTaskGraph& graph, const TaskProblem& problem,
+                           const std::vector<ObjectId>& targets) {
+  std::vector<std::map<ObjectId, ArmId>> assignments;
+  std::map<ObjectId, ArmId> current;
+  enumerateAssignments(problem, targets, 0, current, assignments);
+  JointSolution best;
+  for (const auto& g : assignments) {
+    bool explored = true;
+    for (ObjectId t : targets) explored = explored && graph.explored(t);
+    if (!explored) continue;
+    Backtracking search(graph, problem, g);
+    bool ok = true;
+    ObjectSet removals;
+    for (ObjectId t : targets) {
+      if (!search.arcUsable(t, g.at(t))) {
+        ok = false;
+        break;
+      }
+      removals |= search.arcRemovals(t, g.at(t));
+    }
+    if (ok && (!best.ok || removals.count() < best.removals.count())) {
+      best.ok = true;
+      best.grasp_arm = g;
+      best.removals = removals;
+    }
+  }
+  return best;
+}
+
+std::vector<SequenceAction> actionSet(const ManipulationTaskGraph& graph,
+                                      const TaskProblem& problem, const JointSolution& solution) {
+  Backtracking search(graph, problem, solution.grasp_arm);
+  ObjectSet target_set;
+  for (ObjectId t : problem.targets) target_set.set(t);
+  std::vector<SequenceAction> sa;
+  for (ObjectId x : members(solution.removals)) {
+    SequenceAction a{x, ActionKind::Remove, {}};
+    for (ArmId r = 0; r < kNumArms; ++r)
+      a.arms[r] = search.arcUsable(x, r) &&
+                  isSubset(graph.node(x).blocking_set[r] & ~target_set, solution.removals);
+    sa.push_back(a);
+  }
+  for (ObjectId t : problem.targets) {
+    SequenceAction a{t, ActionKind::Grasp, {}};
+    a.arms[solution.grasp_arm.at(t)] = true;
+    sa.push_back(a);
+  }
+  return sa;
+}
+
 namespace {
 
 /// An arm for every target and for every object that must go, chosen depth first (the object
@@ -172,93 +325,7 @@ class CompleteBacktracking {
   std::array<ObjectSet, kMaxObjects> before_{};  ///< before_[u]: what u must precede directly
 };
 
-/// Objects gone after removing, with the arms in `arms`, every object that can go, until none
-/// can; each removal is appended to `sequence` (with the arm of the smaller blocking set).
-ObjectSet removeAll(const ManipulationTaskGraph& graph, const std::vector<ObjectId>& objects,
-                    const ObjectSet& targets, ObjectSet gone, const std::vector<ArmId>& arms,
-                    std::vector<std::pair<ObjectId, ArmId>>& sequence) {
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (ObjectId x : objects) {
-      if (gone.test(x) || targets.test(x)) continue;
-      std::optional<ArmId> best;
-      for (ArmId r : arms) {
-        const ArcAnswer& a = graph.answer(x, r);
-        if (!a.reachable || !isSubset(a.blocking_set, gone)) continue;
-        if (!best || a.blocking_set.count() < graph.answer(x, *best).blocking_set.count()) best = r;
-      }
-      if (!best) continue;
-      gone.set(x);
-      sequence.emplace_back(x, *best);
-      changed = true;
-    }
-  }
-  return gone;
-}
-
 }  // namespace
-
-CompleteSearchResult removalClosure(planning::MotionPlanner& planner, const TaskProblem& problem,
-                                    ManipulationTaskGraph& graph,
-                                    std::array<ArmStats, kNumArms>& stats) {
-  ObjectSet targets, queued;
-  std::vector<ObjectId> objects(problem.targets.begin(), problem.targets.end());
-  for (ObjectId t : problem.targets) targets.set(t);
-  queued = targets;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const ObjectId x = objects[i];
-    if (!graph.contains(x)) graph.addNode(x);
-    if (!graph.explored(x)) graph.expand(x, queryObject(planner, problem, x, stats));
-    for (ArmId r = 0; r < kNumArms; ++r)
-      for (ObjectId c : members(graph.answer(x, r).blocking_set & ~queued)) {
-        queued.set(c);
-        objects.push_back(c);
-      }
-  }
-  std::sort(objects.begin(), objects.end());
-  auto graspable = [&](ObjectId t, ArmId r, const ObjectSet& gone) {
-    return graph.answer(t, r).reachable && isSubset(graph.answer(t, r).blocking_set, gone);
-  };
-  // Removals only ever help and only a grasp ends an arm, so a plan exists iff one of this
-  // form does: every removal both arms can make, one target's grasp, every removal the other
-  // arm can then make, the other target's grasp by it.
-  std::vector<std::pair<ObjectId, ArmId>> sequence;  // a target's entry is its grasp
-  const ObjectSet both = removeAll(graph, objects, targets, {}, {0, 1}, sequence);
-  bool found = false;
-  for (std::size_t first = 0; first < problem.targets.size() && !found; ++first) {
-    const ObjectId t = problem.targets[first];
-    for (ArmId r = 0; r < kNumArms && !found; ++r) {
-      if (!graspable(t, r, both)) continue;
-      std::vector<std::pair<ObjectId, ArmId>> rest{{t, r}};
-      if (problem.targets.size() == 1) {
-        found = true;
-      } else {
-        const ObjectId other = problem.targets[1 - first];
-        ObjectSet gone = both;
-        gone.set(t);
-        gone = removeAll(graph, objects, targets, gone, {1 - r}, rest);
-        if (graspable(other, 1 - r, gone)) {
-          rest.emplace_back(other, 1 - r);
-          found = true;
-        }
-      }
-      if (found) sequence.insert(sequence.end(), rest.begin(), rest.end());
-    }
-  }
-  CompleteSearchResult result;
-  if (!found) return result;
-  result.status = CompleteSearchResult::Status::Found;
-  ObjectSet needed = targets;  // only what a target needs, directly or not
-  for (auto it = sequence.rbegin(); it != sequence.rend(); ++it)
-    if (needed.test(it->first)) needed |= graph.answer(it->first, it->second).blocking_set;
-  for (const auto& [x, r] : sequence) {
-    if (!needed.test(x)) continue;
-    SequenceAction a{x, targets.test(x) ? ActionKind::Grasp : ActionKind::Remove, {}};
-    a.arms[r] = true;
-    result.sa.push_back(a);
-  }
-  return result;
-}
 
 CompleteSearchResult completeBacktracking(planning::MotionPlanner& planner,
                                           const TaskProblem& problem, ManipulationTaskGraph& graph,

@@ -1,4 +1,3 @@
-#include "duet/core/types.hpp"
 #include "duet/task/plan.hpp"
 
 namespace duet::task {
