@@ -10,6 +10,7 @@ void addValidateCommand(CLI::App& app, int& exit_code);
 void addGenerateCommand(CLI::App& app, int& exit_code);
 void addBenchCommand(CLI::App& app, int& exit_code);
 void addViewCommands(CLI::App& app, int& exit_code);  ///< view and render
+void addSettingsCommand(CLI::App& app, int& exit_code);
 
 /// Exit codes of every command (design.md).
 inline constexpr int kExitOk = 0;

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   duet::cli::addGenerateCommand(app, exit_code);
   duet::cli::addBenchCommand(app, exit_code);
   duet::cli::addViewCommands(app, exit_code);
+  duet::cli::addSettingsCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -15,6 +15,7 @@
 #include "duet/task/abstract_oracle.hpp"
 #include "duet/task/task_planner.hpp"
 #include "output.hpp"
+#include "settings_flags.hpp"
 #include "view_output.hpp"
 
 namespace duet::cli {
@@ -25,7 +26,7 @@ struct PlanCommandOptions {
   std::string planner = "mcr";
   std::optional<std::uint64_t> seed;
   bool optimal = false;
-  std::optional<int> budget;
+  PlannerSettingFlags planner_settings;
   OutputOptions output;
   std::string html_out;
   bool quiet = false;
@@ -59,8 +60,10 @@ int runPlan(const PlanCommandOptions& options) {
   }
 
   const auto world = loadWorld(options.file);
-  const PlanRun run = planWorld(*world, PlanOptions{planning::parsePlannerKind(options.planner),
-                                                    options.seed, options.optimal, options.budget});
+  Settings settings = world->settings(
+      PlanOptions{planning::parsePlannerKind(options.planner), options.seed, options.optimal, {}});
+  options.planner_settings.apply(settings.planner);
+  const PlanRun run = planWorld(*world, settings);
   PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, world->objectNames(),
                     secondsSince(t0)};
   std::ostream& table = options.output.json_out == "-" ? std::cerr : std::cout;
@@ -82,12 +85,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember(planning::plannerNames()));
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
-  cmd->add_option("--budget", options->budget,
-                  "mcr: roadmap vertices per arm it may grow to before answering \"no solution\" "
-                  "(default " +
-                      std::to_string(planning::PlannerSettings{}.roadmap_budget) +
-                      ", or the robot file's roadmap_budget)")
-      ->check(CLI::Range(1, 1000000));
+  options->planner_settings.add(*cmd);
   cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");
   cmd->add_option("--ros-trajectory", options->output.trajectory_out,
                   "write each arm's whole trajectory as ROS JointTrajectory JSON (- for stdout)");

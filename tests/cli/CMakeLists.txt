@@ -2,6 +2,9 @@
 add_test(NAME cli.commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.commands PROPERTIES TIMEOUT 600)
+# docs/formats.md's settings table against `duet settings --markdown`; the flags in --help.
+add_test(NAME cli.settings_docs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/settings_docs_test.sh
+  $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 # Soak: a few dozen generated scenes (6 to 15 objects), both planners; every solved plan must
 # validate (scripts/soak.sh runs 1000).
 # Under the sanitizers (several times slower) a quarter of the scenes: the same code paths in a
