@@ -24,10 +24,11 @@ struct RoadmapStats {
 /// Duet's obstacle-aware planner (the default, `--planner mcr`). One roadmap per arm, built on
 /// first use against fixed geometry only; vertex and edge labels (the removable objects they
 /// hit) are computed lazily and cached, so objects that are gone are masked, never re-checked.
-/// A query searches one layered graph for the whole action (design.md): roadmap from home to a
-/// pre-grasp, the straight approach and lift of that grasp, the roadmap carrying the object
-/// (labels cached per grasp) to the drop configuration, the roadmap back home (a target is
-/// carried back to home instead and held there: no return layer); the
+/// A query searches one layered graph for the whole action (design.md): the roadmap from home
+/// to a pre-grasp (reach layer), the straight approach and lift of that grasp, the roadmap
+/// carrying the object (carry layer; labels cached per grasp) to the drop configuration, the
+/// roadmap back home (return layer; a target is carried back to home instead and held there:
+/// no return layer); the
 /// minimum-constraint-removal search (McrSearcher) returns the fewest blocking objects over all
 /// grasps, ties broken by joint-space path length. Every edge of the path found is then
 /// certified (PlanningWorld::certifyMotion; result cached in the edge's label): an edge with a
@@ -35,6 +36,8 @@ struct RoadmapStats {
 /// objects to the cover (up to 16 rounds; "no certified path" otherwise). Shortcuts are
 /// certified too, so the blocking set is exactly what the returned path hits.
 /// Deterministic for a seed and a sequence of queries (a failed query densifies the roadmap).
+/// Implemented in src/planning/mcr_roadmap.cpp, mcr_layered_graph.cpp, mcr_query.cpp and
+/// mcr_planner.cpp (docs/architecture.md).
 class McrPlanner final : public MotionPlanner {
  public:
   /// `world` must outlive the planner.
