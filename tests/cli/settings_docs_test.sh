@@ -41,3 +41,15 @@ set -e
 [ "$rc" -eq 2 ] && grep -q -- "--roadmap-size" "$tmp/err.txt" ||
   fail "--roadmap-size 0: exit $rc, $(cat "$tmp/err.txt")"
 echo "ok: a value outside its range is refused"
+# The merge order: defaults, then the robot file, then the flags. planar_dual's file asks for
+# roadmap_size 800, so --roadmap-size 800 gives the same plan bytes as no flag; --roadmap-size
+# 300 (the planner's default) a different plan.
+scene="$src/data/scenes/fig1_planar.yaml"
+"$duet" plan "$scene" --json "$tmp/robot.json" -q >/dev/null 2>&1 || true
+"$duet" plan "$scene" --roadmap-size 800 --json "$tmp/flag800.json" -q >/dev/null 2>&1 || true
+"$duet" plan "$scene" --roadmap-size 300 --json "$tmp/flag300.json" -q >/dev/null 2>&1 || true
+[ -s "$tmp/robot.json" ] && cmp -s "$tmp/robot.json" "$tmp/flag800.json" ||
+  fail "fig1_planar: --roadmap-size 800 is not the robot file's 800"
+cmp -s "$tmp/robot.json" "$tmp/flag300.json" &&
+  fail "fig1_planar: --roadmap-size 300 did not override the robot file's 800"
+echo "ok: a flag overrides the robot file's value, which overrides the default"
