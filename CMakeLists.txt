@@ -20,7 +20,7 @@ include(cmake/Dependencies.cmake)
 include(cmake/DuetModule.cmake)
 
 # One static library per module; the data flows one way through them (docs/architecture.md).
-duet_module(core      DEPS Eigen3::Eigen)
+duet_module(core      DEPS Eigen3::Eigen ${CMAKE_DL_LIBS})
 duet_module(robot     DEPS duet_core)
 duet_module(scene     DEPS duet_core)
 duet_module(collision DEPS duet_robot duet_scene fcl)
@@ -31,7 +31,7 @@ duet_module(execution DEPS duet_collision)
 duet_module(validate  DEPS duet_robot duet_scene fcl nlohmann_json::nlohmann_json)
 duet_module(io        DEPS duet_task duet_planning duet_execution duet_validate
                            yaml-cpp nlohmann_json::nlohmann_json duet_urdfdom
-                           assimp::assimp Qhull::qhull_r)
+                           Qhull::qhull_r)
 duet_module(view      DEPS duet_io)
 
 # The paper's RRT-Connect lives in a shared module that planning::makeMotionPlanner loads on
@@ -42,13 +42,19 @@ target_link_libraries(duet_rrtconnect PRIVATE duet_planning duet_ompl)
 target_compile_options(duet_rrtconnect PRIVATE ${DUET_WARNINGS})
 set_target_properties(duet_rrtconnect PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib EXPORT_NAME rrtconnect)
-target_compile_definitions(duet_planning PRIVATE
+# Meshes are read by the shared module libduet_meshfile.so (assimp), loaded on the first mesh.
+add_library(duet_meshfile SHARED ${PROJECT_SOURCE_DIR}/src/meshfile/mesh_file.cpp)
+target_link_libraries(duet_meshfile PRIVATE Eigen3::Eigen assimp::assimp)
+target_compile_options(duet_meshfile PRIVATE ${DUET_WARNINGS})
+set_target_properties(duet_meshfile PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib EXPORT_NAME meshfile)
+target_compile_definitions(duet_core PRIVATE
   DUET_BUILD_LIB_DIR="${PROJECT_BINARY_DIR}/lib"
   DUET_INSTALL_LIB_DIR="${CMAKE_INSTALL_FULL_LIBDIR}"
   DUET_LIB_DIR_NAME="${CMAKE_INSTALL_LIBDIR}")
 add_library(duet INTERFACE)
 target_link_libraries(duet INTERFACE ${DUET_MODULES})
-add_dependencies(duet duet_rrtconnect)  # whatever links duet can plan with rrtconnect
+add_dependencies(duet duet_rrtconnect duet_meshfile)  # whatever links duet has both modules
 add_library(duet::duet ALIAS duet)
 
 add_subdirectory(apps/duet)

@@ -7,7 +7,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
-find_package(assimp 5 REQUIRED)  # mesh files of robot links (src/io/mesh_io.cpp)
+find_package(assimp 5 REQUIRED)  # mesh files of robot links (the module src/meshfile/)
 find_package(Qhull REQUIRED)     # their convex hulls
 
 # OMPL 1.5 exports only variables; wrap them once.

@@ -4,7 +4,7 @@ install(TARGETS duet ${DUET_MODULES} duet_ompl duet_urdfdom EXPORT duetTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS duet_rrtconnect LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # loaded at run time
+install(TARGETS duet_rrtconnect duet_meshfile LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # loaded at run time
 install(DIRECTORY include/duet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/duet)
 install(EXPORT duetTargets NAMESPACE duet:: DESTINATION ${duet_cmake_dir})

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 extern "C" {
@@ -17,6 +18,7 @@ extern "C" {
 }
 
 #include "duet/core/error.hpp"
+#include "duet/core/module_loader.hpp"
 
 namespace duet::io {
 
@@ -37,17 +39,24 @@ double colladaUnit(const std::string& file) {
   return std::isfinite(m) && m > 0 ? m : 1.0;
 }
 
-void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-             std::vector<Eigen::Vector3d>& out) {
-  const aiMatrix4x4 t = parent * node.mTransformation;
-  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D p = t * mesh.mVertices[v];
-      out.emplace_back(p.x, p.y, p.z);
-    }
-  }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], t, out);
+using ReadMeshVertices = bool (*)(const std::string&, std::vector<Eigen::Vector3d>&, std::string&);
+
+/// The mesh-file module's reader (libduet_meshfile.so, which links assimp), loaded on first use.
+ReadMeshVertices meshReader() {
+  static std::once_flag once;
+  static ReadMeshVertices reader = nullptr;
+  static std::string error;
+  std::call_once(once, [] {
+    const std::string name = "libduet_meshfile.so";
+    std::string tried;
+    reader = reinterpret_cast<ReadMeshVertices>(
+        loadModuleSymbol(name, "duet_read_mesh_vertices", tried));
+    if (!reader)
+      error = "cannot load " + name + " to read meshes (tried " + tried +
+              "; set DUET_PLUGIN_DIR to its directory)";
+  });
+  DUET_THROW_UNLESS(reader, error);
+  return reader;
 }
 
 /// qhull's context, freed on every way out.
@@ -131,26 +140,11 @@ std::vector<Eigen::Vector3d> readMeshVertices(const std::string& file,
   if (ec || bytes > kMaxMeshBytes)
     throw Error(file + ": expected a mesh file of at most " + std::to_string(kMaxMeshBytes >> 20) +
                 " MB, got a larger one");
-  Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr || scene->mNumMeshes == 0) {
-    std::string why = importer.GetErrorString();
-    std::replace(why.begin(), why.end(), '\n', ' ');
+  std::vector<Eigen::Vector3d> out;
+  std::string why;
+  if (!meshReader()(file, out, why))
     throw Error(file + ": expected a mesh (STL, COLLADA, OBJ, ...), got a file assimp cannot read" +
                 (why.empty() ? std::string() : " (" + why + ")"));
-  }
-  // The root's transform is only assimp's up-axis conversion (ROS meshes are z-up as written).
-  std::vector<Eigen::Vector3d> out;
-  aiMatrix4x4 identity;
-  const aiNode& root = *scene->mRootNode;
-  for (unsigned i = 0; i < root.mNumMeshes; ++i) {
-    const aiMesh& mesh = *scene->mMeshes[root.mMeshes[i]];
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v)
-      out.emplace_back(mesh.mVertices[v].x, mesh.mVertices[v].y, mesh.mVertices[v].z);
-  }
-  for (unsigned c = 0; c < root.mNumChildren; ++c)
-    collect(*scene, *root.mChildren[c], identity, out);
   const Eigen::Vector3d s = scale * colladaUnit(file);
   for (auto& p : out) {
     p = p.cwiseProduct(s);

@@ -573,9 +573,13 @@ robot::RobotModel parseRobot(const std::string& text, const std::string& source,
     model.table = {lo.x(), hi.x(), lo.y(), hi.y(), hi.z() - lo.z()};
   }
   for (const auto& arm : model.arms) {
-    if (arm.bodies.empty())
-      throw Error(file + ": arm " + arm.name + ": expected collision geometry on its links, got " +
-                  "none (the planner could not keep it off anything)");
+    if (arm.bodies.empty()) {
+      model.warnings.push_back(
+          file + ": arm " + arm.name +
+          ": no collision geometry on any of its links; nothing keeps it off " +
+          "the table, the objects or the other arm");
+      continue;
+    }
     for (const std::string& gap : arm.geometryGaps())
       model.warnings.push_back(file + ": arm " + arm.name + ": " + gap +
                                "; that part of the arm is not collision-checked");

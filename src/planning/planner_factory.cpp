@@ -1,7 +1,5 @@
 #include "duet/planning/planner_factory.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "duet/core/error.hpp"
+#include "duet/core/module_loader.hpp"
 #include "duet/planning/mcr_planner.hpp"
 
 namespace duet::planning {
@@ -49,41 +48,19 @@ namespace {
 
 using MakeRrtConnect = MotionPlanner* (*)(const PlannerSettings&, PlanningWorld*);
 
-/// The rrtconnect module (libduet_rrtconnect.so, which links OMPL), loaded on first use: from
-/// $DUET_PLUGIN_DIR, beside the running binary's prefix, the build tree, the configured install
-/// tree, or the loader's search path.
+/// The rrtconnect module (libduet_rrtconnect.so, which links OMPL), loaded on first use.
 MakeRrtConnect rrtConnectFactory() {
   static std::once_flag once;
   static MakeRrtConnect factory = nullptr;
   static std::string error;
   std::call_once(once, [] {
     const std::string name = "libduet_rrtconnect.so";
-    std::vector<std::string> candidates;
-    const auto add = [&](const std::string& path) {
-      if (std::find(candidates.begin(), candidates.end(), path) == candidates.end())
-        candidates.push_back(path);
-    };
-    if (const char* dir = std::getenv("DUET_PLUGIN_DIR")) add(std::string(dir) + "/" + name);
-    // Beside an installed binary (any prefix): <prefix>/bin/duet -> <prefix>/<libdir>/.
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) add((exe.parent_path().parent_path() / DUET_LIB_DIR_NAME / name).lexically_normal());
-    add(std::filesystem::path(std::string(DUET_BUILD_LIB_DIR) + "/" + name).lexically_normal());
-    add(std::string(DUET_INSTALL_LIB_DIR) + "/" + name);
-    add(name);
     std::string tried;
-    for (const auto& path : candidates) {
-      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);  // kept open for the process
-      if (!handle) {
-        tried += (tried.empty() ? "" : ", ") + path;
-        continue;
-      }
-      factory = reinterpret_cast<MakeRrtConnect>(dlsym(handle, "duet_make_rrtconnect"));
-      if (factory) return;
-      tried += (tried.empty() ? "" : ", ") + path + " (no duet_make_rrtconnect)";
-    }
-    error = "--planner rrtconnect: cannot load " + name + " (tried " + tried +
-            "; set DUET_PLUGIN_DIR to its directory)";
+    factory =
+        reinterpret_cast<MakeRrtConnect>(loadModuleSymbol(name, "duet_make_rrtconnect", tried));
+    if (!factory)
+      error = "--planner rrtconnect: cannot load " + name + " (tried " + tried +
+              "; set DUET_PLUGIN_DIR to its directory)";
   });
   DUET_THROW_UNLESS(factory, error);
   return factory;
