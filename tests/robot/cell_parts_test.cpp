@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <random>
 
@@ -172,6 +174,43 @@ TEST(CellParts, MixedUr5AndUr10MatchUrsPublishedForwardKinematics) {
       1e-6);
   EXPECT_NEAR(model.arms[1].base_pose.translation().y(), -0.3, 1e-15);
   EXPECT_NEAR(model.arms[1].joints[0].limits.max_velocity, 2 * M_PI / 3, 1e-12);  // UR10's
+}
+
+/// `command`'s exit code.
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CellParts, MixedUr5AndUr10CellPlansExperiment1) {
+  const std::string duet = std::string(DUET_BINARY_DIR) + "/bin/duet";
+  if (!std::filesystem::exists(duet)) GTEST_SKIP() << "no duet binary at " << duet;
+  std::string text = test::readText(data("robots/dual_ur5_official.yaml"));
+  text.replace(text.rfind("package://ur_description/urdf/ur5.urdf"), 38,
+               "package://ur_description/urdf/ur10.urdf");
+  // The UR10's longer upper arm and forearm at dual_ur5's R2 home would touch R1's forearm at
+  // its drop: the UR10 waits turned 0.5 rad further out.
+  const std::string home = "home: [-1.5, -2.5, 2.3, -1.37,";
+  text.replace(text.find(home), home.size(), "home: [-2.0, -2.5, 2.3, -1.37,");
+  const std::string robot = writeCellFile("mixed_meshes/mixed_ur5_ur10.yaml", text);
+  for (const char* file : {"dual_ur5_cell.urdf", "hands/standin_hand.urdf"}) {
+    std::filesystem::create_directories(test::cellDir() / "mixed_meshes" / "hands");
+    std::filesystem::copy_file(data(std::string("robots/") + file),
+                               test::cellDir() / "mixed_meshes" / file,
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  RobotModel model;
+  DUET_SKIP_WITHOUT_MESHES(model = io::loadRobot(robot));
+  EXPECT_EQ(model.arms[1].bodies.size(), 7u + 13u);
+  EXPECT_TRUE(model.arms[0].has_ur_kinematics);
+  EXPECT_TRUE(model.arms[1].has_ur_kinematics);
+  EXPECT_NEAR(model.arms[1].ur.a2, -0.612, 1e-12);  // the UR10's, detected from its URDF
+  std::string scene = test::readText(data("scenes/experiment1.yaml"));
+  scene.replace(scene.find("robot: dual_ur5"), 15, "robot: " + robot);
+  const std::string scene_file = writeCellFile("mixed_meshes/experiment1.yaml", scene);
+  const std::string plan = (test::cellDir() / "mixed_meshes" / "plan.json").string();
+  EXPECT_EQ(run(duet + " plan " + scene_file + " --json " + plan + " >/dev/null"), 0);
+  EXPECT_EQ(run(duet + " validate " + scene_file + " " + plan + " >/dev/null"), 0);
 }
 
 TEST(CellParts, NamesAndRoots) {
