@@ -184,5 +184,27 @@ TEST(SelfCollisionSampling, SrdfDisablesPairs) {
       std::string::npos);
 }
 
+TEST(SelfCollisionSampling, PartSrdfNamesArePrefixed) {
+  // ur5.srdf names the UR's links before the part's prefix: R1_upper_arm_link, R1_wrist_2_link.
+  const std::string srdf = writeCellFile(
+      "ur5.srdf",
+      "<robot name='ur5'><disable_collisions link1='upper_arm_link' link2='wrist_2_link' "
+      "reason='Never'/></robot>\n");
+  std::string text = test::readText(data("robots/dual_ur5_official.yaml"));
+  const std::string first = "    pose: {xyz: [0, 0.3, 0]}\n";
+  text.replace(text.find(first), first.size(), first + "    srdf: " + srdf + "\n");
+  for (const std::string& f : {"dual_ur5_cell.urdf", "hands/standin_hand.urdf"}) {
+    fs::create_directories(test::cellDir() / "srdf_part" / "hands");
+    fs::copy_file(data("robots/" + f), test::cellDir() / "srdf_part" / f,
+                  fs::copy_options::overwrite_existing);
+  }
+  text.replace(text.find("self_collision_sampling"), 0, "# ");
+  RobotModel model;
+  DUET_SKIP_WITHOUT_MESHES(model = io::loadRobot(writeCellFile("srdf_part/robot.yaml", text)));
+  EXPECT_EQ(model.arms[0].self_pairs.size() + 1, model.arms[1].self_pairs.size());
+  EXPECT_FALSE(paired(model.arms[0], "R1_upper_arm_link/0", "R1_wrist_2_link/0"));
+  EXPECT_TRUE(paired(model.arms[1], "R2_upper_arm_link/0", "R2_wrist_2_link/0"));
+}
+
 }  // namespace
 }  // namespace duet::robot
