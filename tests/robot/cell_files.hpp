@@ -17,8 +17,12 @@
 
 namespace duet::test {
 
+/// A directory of the running test (ctest runs tests in parallel processes): its files are its
+/// own.
 inline std::filesystem::path cellDir() {
-  const auto dir = std::filesystem::temp_directory_path() / "duet_cell_parts_test";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::temp_directory_path() / "duet_cell_parts_test" /
+                   (test ? std::string(test->test_suite_name()) + "." + test->name() : "shared");
   std::filesystem::create_directories(dir);
   return dir;
 }

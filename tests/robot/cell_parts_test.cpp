@@ -146,6 +146,13 @@ TEST(CellParts, StandinHandIsDualUr5sHand) {
   EXPECT_EQ(compared, 13);
 }
 
+/// The stand-in hand on both arms' tool0 (an arm needs collision geometry).
+std::string hands() {
+  const std::string hand = data("robots/hands/standin_hand.urdf");
+  return "  - {urdf: " + hand + ", prefix: R1_, parent: R1_tool0}\n  - {urdf: " + hand +
+         ", prefix: R2_, parent: R2_tool0}\n";
+}
+
 TEST(CellParts, MixedUr5AndUr10MatchUrsPublishedForwardKinematics) {
   const std::string text = "urdf: " + data("robots/dual_ur5_cell.urdf") +
                            "\nparts:\n"
@@ -154,7 +161,7 @@ TEST(CellParts, MixedUr5AndUr10MatchUrsPublishedForwardKinematics) {
                            ", prefix: R1_, parent: mount, pose: {xyz: [0, 0.3, 0]}}\n"
                            "  - {urdf: " +
                            meshFreeUr("ur10") +
-                           ", prefix: R2_, parent: mount, pose: {xyz: [0, -0.3, 0]}}\n"
+                           ", prefix: R2_, parent: mount, pose: {xyz: [0, -0.3, 0]}}\n" + hands() +
                            "arms:\n"
                            "  R1: {base_link: R1_base_link, tip_link: R1_tool0, home: [0, -1.5, "
                            "1.5, 0, 0, 0], drop: [0, -1.5, 1.5, 0, 0, 0]}\n"
@@ -233,10 +240,7 @@ TEST(CellParts, NamesAndRoots) {
                       "'R1_world'"),
             std::string::npos);
   // A root not named world is kept: the hand's hand_mount is R1_hand_mount.
-  const std::string hands = cell + two_arms +
-                            "  - {urdf: " + data("robots/hands/standin_hand.urdf") +
-                            ", prefix: R1_, parent: R1_tool0}\n" + arms;
-  std::string tcp = hands;
+  std::string tcp = cell + two_arms + hands() + arms;
   tcp.replace(tcp.find("tip_link: R1_tool0"), 18, "tip_link: R1_hand_mount");
   const auto model = io::loadRobot(writeCellFile("hand_mount.yaml", tcp));
   EXPECT_EQ(model.arms[0].tip_link, "R1_hand_mount");
@@ -246,7 +250,7 @@ TEST(CellParts, NamesAndRoots) {
       "bare.yaml", "parts:\n  - {urdf: " + ur5 + ", prefix: R1_}\n  - {urdf: " + ur5 +
                        ", prefix: R2_, parent: world, pose: {xyz: [0, -0.6, 0], rpy: [0, 0, "
                        "1.5707963267948966]}}\n" +
-                       arms));
+                       hands() + arms));
   EXPECT_TRUE(bare.cell_bodies.empty());
   EXPECT_NEAR(bare.arms[1].base_pose.translation().y(), -0.6, 1e-15);
   EXPECT_TRUE(bare.arms[1].base_pose.linear().isApprox(

@@ -16,8 +16,13 @@ namespace {
 namespace fs = std::filesystem;
 using test::writeCellFile;
 
-const fs::path kCache = test::cellDir() / "sampling_cache";
-const bool kCacheInTestDir = ::setenv("XDG_CACHE_HOME", kCache.c_str(), 1) == 0;
+/// The test's own cache directory, made XDG_CACHE_HOME (and emptied).
+fs::path freshCache() {
+  const fs::path cache = test::cellDir() / "sampling_cache";
+  fs::remove_all(cache);
+  ::setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+  return cache;
+}
 
 std::string data(const std::string& relative) { return io::resolveDataPath(relative); }
 
@@ -48,7 +53,7 @@ bool paired(const ArmModel& arm, const std::string& a, const std::string& b) {
 }
 
 TEST(SelfCollisionSampling, AlwaysPairsAreSkippedNeverPairsKept) {
-  fs::remove_all(kCache);
+  freshCache();
   // A 0.2 m ball on the flange holds wrist 2's capsule (every point within d6 + 0.05 + 0.04 =
   // 0.17 m of the flange) in every configuration; the base is never near it in reach.
   const auto plain = io::loadRobot(writeCellFile("ball.yaml", ballCell(0.2, "")));
@@ -81,6 +86,7 @@ TEST(SelfCollisionSampling, AlwaysPairsAreSkippedNeverPairsKept) {
 }
 
 TEST(SelfCollisionSampling, ThresholdAndSettings) {
+  freshCache();
   const auto plain = io::loadRobot(writeCellFile("ball_small.yaml", ballCell(0.12, "")));
   collision::SelfCollisionSamplingSettings settings;
   settings.samples = 200;
@@ -107,23 +113,23 @@ TEST(SelfCollisionSampling, ThresholdAndSettings) {
       << message;
 }
 
-std::vector<fs::path> cacheEntries() {
+std::vector<fs::path> cacheEntries(const fs::path& cache) {
   std::vector<fs::path> out;
   std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(kCache, ec))
+  for (const auto& e : fs::recursive_directory_iterator(cache, ec))
     if (e.is_regular_file()) out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }
 
 TEST(SelfCollisionSampling, CacheIsWarmAndNeverTrustedBlindly) {
-  fs::remove_all(kCache);
+  const fs::path cache = freshCache();
   const std::string file =
       writeCellFile("ball_cache.yaml", ballCell(0.2, "self_collision_sampling: {samples: 200}\n"));
   const auto cold = io::loadRobot(file);
-  const auto entries = cacheEntries();
+  const auto entries = cacheEntries(cache);
   ASSERT_EQ(entries.size(), 2u);  // one per arm
-  EXPECT_EQ(entries[0].parent_path(), kCache / "duet" / "self_collision");
+  EXPECT_EQ(entries[0].parent_path(), cache / "duet" / "self_collision");
   const std::string entry = test::readText(entries[0].string());
   EXPECT_EQ(io::loadRobot(file).arms[0].self_pairs, cold.arms[0].self_pairs);
   EXPECT_EQ(test::readText(entries[0].string()), entry);
@@ -142,10 +148,11 @@ TEST(SelfCollisionSampling, CacheIsWarmAndNeverTrustedBlindly) {
       writeCellFile("ball_cache.yaml", ballCell(0.2, "self_collision_sampling: {samples: 201}\n")));
   io::loadRobot(writeCellFile("ball_cache.yaml",
                               ballCell(0.21, "self_collision_sampling: {samples: 200}\n")));
-  EXPECT_EQ(cacheEntries().size(), 5u);
+  EXPECT_EQ(cacheEntries(cache).size(), 5u);
 }
 
 TEST(SelfCollisionSampling, SrdfDisablesPairs) {
+  freshCache();
   const std::string srdf = writeCellFile(
       "cell.srdf",
       "<?xml version='1.0'?>\n<robot name='dual_ur5'>\n"
@@ -185,6 +192,7 @@ TEST(SelfCollisionSampling, SrdfDisablesPairs) {
 }
 
 TEST(SelfCollisionSampling, PartSrdfNamesArePrefixed) {
+  freshCache();
   // ur5.srdf names the UR's links before the part's prefix: R1_upper_arm_link, R1_wrist_2_link.
   const std::string srdf = writeCellFile(
       "ur5.srdf",
