@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <random>
 
@@ -144,6 +146,13 @@ TEST(CellParts, StandinHandIsDualUr5sHand) {
   EXPECT_EQ(compared, 13);
 }
 
+/// The stand-in hand on both arms' tool0 (an arm needs collision geometry).
+std::string hands() {
+  const std::string hand = data("robots/hands/standin_hand.urdf");
+  return "  - {urdf: " + hand + ", prefix: R1_, parent: R1_tool0}\n  - {urdf: " + hand +
+         ", prefix: R2_, parent: R2_tool0}\n";
+}
+
 TEST(CellParts, MixedUr5AndUr10MatchUrsPublishedForwardKinematics) {
   const std::string text = "urdf: " + data("robots/dual_ur5_cell.urdf") +
                            "\nparts:\n"
@@ -152,7 +161,7 @@ TEST(CellParts, MixedUr5AndUr10MatchUrsPublishedForwardKinematics) {
                            ", prefix: R1_, parent: mount, pose: {xyz: [0, 0.3, 0]}}\n"
                            "  - {urdf: " +
                            meshFreeUr("ur10") +
-                           ", prefix: R2_, parent: mount, pose: {xyz: [0, -0.3, 0]}}\n"
+                           ", prefix: R2_, parent: mount, pose: {xyz: [0, -0.3, 0]}}\n" + hands() +
                            "arms:\n"
                            "  R1: {base_link: R1_base_link, tip_link: R1_tool0, home: [0, -1.5, "
                            "1.5, 0, 0, 0], drop: [0, -1.5, 1.5, 0, 0, 0]}\n"
@@ -172,6 +181,43 @@ TEST(CellParts, MixedUr5AndUr10MatchUrsPublishedForwardKinematics) {
       1e-6);
   EXPECT_NEAR(model.arms[1].base_pose.translation().y(), -0.3, 1e-15);
   EXPECT_NEAR(model.arms[1].joints[0].limits.max_velocity, 2 * M_PI / 3, 1e-12);  // UR10's
+}
+
+/// `command`'s exit code.
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CellParts, MixedUr5AndUr10CellPlansExperiment1) {
+  const std::string duet = std::string(DUET_BINARY_DIR) + "/bin/duet";
+  if (!std::filesystem::exists(duet)) GTEST_SKIP() << "no duet binary at " << duet;
+  std::string text = test::readText(data("robots/dual_ur5_official.yaml"));
+  text.replace(text.rfind("package://ur_description/urdf/ur5.urdf"), 38,
+               "package://ur_description/urdf/ur10.urdf");
+  // The UR10's longer upper arm and forearm at dual_ur5's R2 home would touch R1's forearm at
+  // its drop: the UR10 waits turned 0.5 rad further out.
+  const std::string home = "home: [-1.5, -2.5, 2.3, -1.37,";
+  text.replace(text.find(home), home.size(), "home: [-2.0, -2.5, 2.3, -1.37,");
+  const std::string robot = writeCellFile("mixed_meshes/mixed_ur5_ur10.yaml", text);
+  for (const char* file : {"dual_ur5_cell.urdf", "hands/standin_hand.urdf"}) {
+    std::filesystem::create_directories(test::cellDir() / "mixed_meshes" / "hands");
+    std::filesystem::copy_file(data(std::string("robots/") + file),
+                               test::cellDir() / "mixed_meshes" / file,
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  RobotModel model;
+  DUET_SKIP_WITHOUT_MESHES(model = io::loadRobot(robot));
+  EXPECT_EQ(model.arms[1].bodies.size(), 7u + 13u);
+  EXPECT_TRUE(model.arms[0].has_ur_kinematics);
+  EXPECT_TRUE(model.arms[1].has_ur_kinematics);
+  EXPECT_NEAR(model.arms[1].ur.a2, -0.612, 1e-12);  // the UR10's, detected from its URDF
+  std::string scene = test::readText(data("scenes/experiment1.yaml"));
+  scene.replace(scene.find("robot: dual_ur5"), 15, "robot: " + robot);
+  const std::string scene_file = writeCellFile("mixed_meshes/experiment1.yaml", scene);
+  const std::string plan = (test::cellDir() / "mixed_meshes" / "plan.json").string();
+  EXPECT_EQ(run(duet + " plan " + scene_file + " --json " + plan + " >/dev/null"), 0);
+  EXPECT_EQ(run(duet + " validate " + scene_file + " " + plan + " >/dev/null"), 0);
 }
 
 TEST(CellParts, NamesAndRoots) {
@@ -194,10 +240,7 @@ TEST(CellParts, NamesAndRoots) {
                       "'R1_world'"),
             std::string::npos);
   // A root not named world is kept: the hand's hand_mount is R1_hand_mount.
-  const std::string hands = cell + two_arms +
-                            "  - {urdf: " + data("robots/hands/standin_hand.urdf") +
-                            ", prefix: R1_, parent: R1_tool0}\n" + arms;
-  std::string tcp = hands;
+  std::string tcp = cell + two_arms + hands() + arms;
   tcp.replace(tcp.find("tip_link: R1_tool0"), 18, "tip_link: R1_hand_mount");
   const auto model = io::loadRobot(writeCellFile("hand_mount.yaml", tcp));
   EXPECT_EQ(model.arms[0].tip_link, "R1_hand_mount");
@@ -207,7 +250,7 @@ TEST(CellParts, NamesAndRoots) {
       "bare.yaml", "parts:\n  - {urdf: " + ur5 + ", prefix: R1_}\n  - {urdf: " + ur5 +
                        ", prefix: R2_, parent: world, pose: {xyz: [0, -0.6, 0], rpy: [0, 0, "
                        "1.5707963267948966]}}\n" +
-                       arms));
+                       hands() + arms));
   EXPECT_TRUE(bare.cell_bodies.empty());
   EXPECT_NEAR(bare.arms[1].base_pose.translation().y(), -0.6, 1e-15);
   EXPECT_TRUE(bare.arms[1].base_pose.linear().isApprox(
