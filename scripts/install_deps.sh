@@ -8,7 +8,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev graphviz
   libassimp-dev libqhull-dev   # robot meshes and their convex hulls
-  python3-numpy python3-yaml python3-pytest
+  python3-numpy python3-yaml python3-pytest python3-scipy
   python3-dev pybind11-dev python3-jsonschema python3-matplotlib python3-dask python3-distributed
   libjs-three chromium
   clang-14 libfuzzer-14-dev   # sanitizer and fuzzing builds (docs/hardening.md)

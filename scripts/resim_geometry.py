@@ -4,7 +4,9 @@ Shapes, each in its own local frame (dims):
   BOX  half-extents (a, b, c), centred;   CYL  radius R, half-height H, axis z, centred;
   CAP  radius r, half-length L: the points within r of the segment z in [-L, L] on the z axis;
   SPH  radius r, centred.
-Every SDF below is exact (Euclidean distance outside, minus the distance to the surface inside),
+  HULL a convex polytope (a collision mesh's convex hull), dims (hull id, 0, 0): an index into
+       HULLS, registered by add_hull; its local frame is centred on its vertices' bounding ball.
+Every primitive SDF below is exact (Euclidean distance outside, minus the distance to the surface inside),
 so it is convex and 1-Lipschitz.
 
 Depth of A in B: the maximum over A's witness set of (r_A - SDF_B(p)), where the witness set is
@@ -19,12 +21,23 @@ scores f and whose points all lie within rho of the centre scores at most f + rh
 Patches are split until rho <= EPS, or until they cannot beat the depth found by more than REL
 of it, so the reported depth d is an attained value and the exact maximum is at most
 max(d + EPS, d * (1 + REL)): every overlap deeper than EPS is found.
+
+Hulls. Inside, the SDF of a convex polytope is exactly max_i(n_i.p - h_i) over its facet planes
+(unit n_i); outside that maximum is a lower bound of the distance, and it is 1-Lipschitz (a max
+of 1-Lipschitz functions). sdf_local returns that maximum for a HULL. For a surface witness (r_A
+= 0) f = -SDF is then over-estimated only where it is negative, so positive depths stay exact and
+f(c) + rho stays an upper bound (sound pruning). For a ball witness (capsule segment, sphere
+centre, r_A > 0) the points outside B within r_A of it need the exact distance: depth_of_in
+replaces the lower bound there by the exact distance to the hull's triangles. A hull's witness
+set is its surface: each triangle (v0, v1, v2) is covered by patches of the unit square (u, w)
+mapped by P = (1-u) v0 + u ((1-w) v1 + w v2), a bilinear map, so a patch lies in the convex hull
+of its four corner images and rho = the largest corner distance from the centre's image.
 """
 import math
 
 import numpy as np
 
-BOX, CYL, CAP, SPH = 0, 1, 2, 3
+BOX, CYL, CAP, SPH, HULL = 0, 1, 2, 3, 4
 EPS = 2.5e-4                  # patch radius at which refinement stops (metres)
 INITIAL_PATCH = 0.05          # initial patches are at most about this long (metres)
 REL = 0.02                    # an overlap already found is refined to 2 % of its depth
@@ -35,6 +48,92 @@ UNRESOLVED = {"worst": 0.0}   # largest (bound of a dropped patch - reported dep
 # patch surfaces: 0-5 box faces (axis = s // 2, sign = +1 for even s), 6 cylinder side,
 # 7/8 cylinder top/bottom cap, 9 capsule segment, 10 sphere centre
 SIDE, TOP, BOTTOM, SEGMENT, CENTRE = 6, 7, 8, 9, 10
+TRIANGLE = 100                # 100 + k: global hull triangle k (TRIS[k]), (c0, c1) = (u, w)
+
+
+class Hull:
+    """A convex polytope: vertices (V,3), facet planes n.p <= h (unit n), triangles (F,3,3)."""
+
+    def __init__(self, vertices, normals, offsets, triangles):
+        self.vertices, self.normals, self.offsets = vertices, normals, offsets
+        self.triangles = triangles
+        self.radius = float(np.linalg.norm(vertices, axis=1).max())
+
+
+HULLS = []                    # hull id -> Hull
+TRIS = np.zeros((0, 3, 3))    # every hull's triangles, concatenated
+TRI_START = []                # hull id -> index of its first triangle in TRIS
+
+
+def add_hull(hull):
+    """Register a hull; returns its id (the HULL dims[0])."""
+    global TRIS
+    HULLS.append(hull)
+    TRI_START.append(len(TRIS))
+    TRIS = np.concatenate([TRIS, hull.triangles])
+    return len(HULLS) - 1
+
+
+def hull_sdf_bound(ids, p):
+    """max_i(n_i.p - h_i) of each point's hull: the exact SDF inside, a lower bound outside."""
+    out = np.empty(len(p))
+    ids = ids.astype(int)
+    for h in np.unique(ids):
+        m = ids == h
+        hull = HULLS[h]
+        out[m] = (p[m] @ hull.normals.T - hull.offsets).max(axis=1)
+    return out
+
+
+def point_triangle_distance(p, a, b, c):
+    """Exact distance of points p (N,3) to triangles (a, b, c) (N,3 each) (closest-point regions)."""
+    ab, ac, ap = b - a, c - a, p - a
+    d1, d2 = np.einsum("ni,ni->n", ab, ap), np.einsum("ni,ni->n", ac, ap)
+    bp = p - b
+    d3, d4 = np.einsum("ni,ni->n", ab, bp), np.einsum("ni,ni->n", ac, bp)
+    cp = p - c
+    d5, d6 = np.einsum("ni,ni->n", ab, cp), np.einsum("ni,ni->n", ac, cp)
+    va = d3 * d6 - d5 * d4
+    vb = d5 * d2 - d1 * d6
+    vc = d1 * d4 - d3 * d2
+    denom = va + vb + vc
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v = np.where(denom != 0, vb / denom, 0.0)
+        w = np.where(denom != 0, vc / denom, 0.0)
+        q = a + v[:, None] * ab + w[:, None] * ac                       # interior
+        t_ab = np.where(d1 - d3 != 0, d1 / (d1 - d3), 0.0)
+        t_ac = np.where(d2 - d6 != 0, d2 / (d2 - d6), 0.0)
+        t_bc = np.where((d4 - d3) + (d5 - d6) != 0, (d4 - d3) / ((d4 - d3) + (d5 - d6)), 0.0)
+    # regions, applied so that earlier (vertex) regions win, as in the standard test order
+    e_bc = (va <= 0) & (d4 - d3 >= 0) & (d5 - d6 >= 0)
+    q = np.where(e_bc[:, None], b + t_bc[:, None] * (c - b), q)
+    e_ac = (vb <= 0) & (d2 >= 0) & (d6 <= 0)
+    q = np.where(e_ac[:, None], a + t_ac[:, None] * ac, q)
+    v_c = (d6 >= 0) & (d5 <= d6)
+    q = np.where(v_c[:, None], c, q)
+    e_ab = (vc <= 0) & (d1 >= 0) & (d3 <= 0)
+    q = np.where(e_ab[:, None], a + t_ab[:, None] * ab, q)
+    v_b = (d3 >= 0) & (d4 <= d3)
+    q = np.where(v_b[:, None], b, q)
+    v_a = (d1 <= 0) & (d2 <= 0)
+    q = np.where(v_a[:, None], a, q)
+    return np.linalg.norm(p - q, axis=1)
+
+
+def hull_distance_outside(ids, p):
+    """Exact distance of points p (outside their hulls) to their hull: min over its triangles."""
+    out = np.empty(len(p))
+    ids = ids.astype(int)
+    for h in np.unique(ids):
+        rows = np.nonzero(ids == h)[0]
+        tri = HULLS[h].triangles
+        f = len(tri)
+        for lo in range(0, len(rows), max(1, 20000 // f)):
+            r = rows[lo:lo + max(1, 20000 // f)]
+            pp = np.repeat(p[r], f, axis=0)
+            t = np.tile(tri, (len(r), 1, 1))
+            out[r] = point_triangle_distance(pp, t[:, 0], t[:, 1], t[:, 2]).reshape(len(r), f).min(axis=1)
+    return out
 
 
 def sdf_local(kind, dims, p):
@@ -55,6 +154,9 @@ def sdf_local(kind, dims, p):
     m = kind == SPH
     if m.any():
         out[m] = np.linalg.norm(p[m], axis=1) - dims[m, 0]
+    m = kind == HULL
+    if m.any():
+        out[m] = hull_sdf_bound(dims[m, 0], p[m])
     return out
 
 
@@ -82,6 +184,12 @@ def initial_patches(kind, dims):
             grid(s, 0, r, -math.pi, math.pi, r, 2 * math.pi * r)
     elif kind == CAP:
         grid(SEGMENT, -dims[1], dims[1], 0, 0, 2 * dims[1], 0)
+    elif kind == HULL:
+        h = int(dims[0])
+        tri = HULLS[h].triangles
+        edge = np.linalg.norm(tri - np.roll(tri, 1, axis=1), axis=2).max(axis=1)
+        for k, e in enumerate(edge):
+            grid(TRIANGLE + TRI_START[h] + k, 0.0, 1.0, 0.0, 1.0, e, e)
     else:
         rows.append((CENTRE, 0.0, 0.0, 0.0, 0.0))
     return np.array(rows, float)
@@ -120,6 +228,22 @@ def patch_points(kind, dims, surface, c0, c1, h0, h1):
         ball[m] = dims[m, 0]
     m = surface == CENTRE
     ball[m] = dims[m, 0]
+    m = surface >= TRIANGLE
+    if m.any():
+        tri = TRIS[(surface[m] - TRIANGLE).astype(int)]
+        v0, v1, v2 = tri[:, 0], tri[:, 1], tri[:, 2]
+
+        def at(u, w):
+            return (1 - u)[:, None] * v0 + u[:, None] * ((1 - w)[:, None] * v1 + w[:, None] * v2)
+
+        u, w, hu, hw = c0[m], c1[m], h0[m], h1[m]
+        centre = at(u, w)
+        p[m] = centre
+        r = np.zeros(len(u))
+        for su in (-1, 1):
+            for sw in (-1, 1):
+                r = np.maximum(r, np.linalg.norm(at(u + su * hu, w + sw * hw) - centre, axis=1))
+        rho[m] = r
     return p, rho, ball
 
 
@@ -150,7 +274,11 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
         p, rho, ball = patch_points(kind_a[inst], dims_a[inst], s, c0, c1, h0, h1)
         r = rel[inst]
         pb = np.einsum("nij,nj->ni", r[:, :3, :3], p) + r[:, :3, 3]
-        f = ball - sdf_local(kind_b[inst], dims_b[inst], pb)
+        sdf = sdf_local(kind_b[inst], dims_b[inst], pb)
+        near = (kind_b[inst] == HULL) & (ball > 0) & (sdf > 0) & (sdf < ball)
+        if near.any():               # a ball witness near a hull: the exact outside distance
+            sdf[near] = hull_distance_outside(dims_b[inst][near, 0], pb[near])
+        f = ball - sdf
         np.maximum.at(best, inst, f)
         ub = f + rho
         b = best[inst]

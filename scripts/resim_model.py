@@ -1,17 +1,30 @@
 """Scene, robot (YAML + URDF), plan and forward kinematics for scripts/resim.py.
 
-Written from the file formats alone (docs: /work/shared/design.md); it shares no code with Duet.
-Transforms are 4x4 numpy arrays; arrays of them have shape (T, 4, 4).
+Written from the file formats alone (docs/robots.md, docs/formats.md, the URDF and SRDF
+standards); it shares no code with Duet. Transforms are 4x4 numpy arrays; arrays of them have
+shape (T, 4, 4).
+
+Robot files may compose the cell from `parts` (each a URDF with a name prefix, fixed on a parent
+link at a pose; a part root named `world` without geometry is merged into the parent), name
+`package://`, `file://` or relative URIs (package search path: the robot file's package_path,
+then $ROS_PACKAGE_PATH, then the repository's data/robots), SRDF disable_collisions pairs, and
+`<mesh filename scale>` collision elements: STL (binary or ASCII, read here with numpy), scaled,
+replaced by their convex hull (scipy.spatial.ConvexHull); any other mesh format is an InputError.
 """
+import copy
 import json
 import math
 import os
+import struct
 import xml.etree.ElementTree as ET
 
 import numpy as np
 import yaml
 
-from resim_geometry import BOX, CAP, CYL, SPH
+import resim_geometry as geo
+from resim_geometry import BOX, CAP, CYL, HULL, SPH
+
+REPO_ROBOTS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "robots"))
 
 
 class InputError(Exception):
@@ -98,6 +111,8 @@ class Body:
 
 
 def bounding_radius(kind, dims):
+    if kind == HULL:
+        return geo.HULLS[int(dims[0])].radius
     if kind == BOX:
         return float(np.linalg.norm(dims))
     if kind == CYL:
@@ -105,6 +120,65 @@ def bounding_radius(kind, dims):
     if kind == CAP:
         return float(dims[0] + dims[1])
     return float(dims[0])
+
+
+def read_stl(path):
+    """Triangle vertices (3N,3) of a binary or ASCII STL file."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        raise InputError(f"mesh {path}: {e}")
+    if len(data) >= 84:
+        n = struct.unpack("<I", data[80:84])[0]
+        if len(data) == 84 + 50 * n:
+            rec = np.frombuffer(data, dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]),
+                                count=n, offset=84)
+            return rec["v"].reshape(-1, 3).astype(float)
+    text = data.decode("ascii", errors="replace")
+    if not text.lstrip().lower().startswith("solid"):
+        raise InputError(f"mesh {path}: expected a binary or ASCII STL, got neither")
+    verts = []
+    for line in text.splitlines():
+        w = line.split()
+        if len(w) == 4 and w[0].lower() == "vertex":
+            try:
+                verts.append([float(x) for x in w[1:]])
+            except ValueError:
+                raise InputError(f"mesh {path}: bad vertex line {line.strip()!r}")
+    if not verts:
+        raise InputError(f"mesh {path}: ASCII STL without vertices")
+    return np.array(verts, float)
+
+
+_HULL_CACHE = {}
+
+
+def mesh_hull(path, scale):
+    """(hull id, centre): the convex hull of the scaled mesh, centred on its bounding box."""
+    key = (os.path.realpath(path), tuple(scale))
+    if key in _HULL_CACHE:
+        return _HULL_CACHE[key]
+    if not path.lower().endswith(".stl"):
+        raise InputError(f"mesh {path}: only STL meshes are supported by resim (got {os.path.splitext(path)[1] or 'no extension'})")
+    v = read_stl(path) * np.asarray(scale, float)
+    if not np.all(np.isfinite(v)):
+        raise InputError(f"mesh {path}: non-finite vertices")
+    from scipy.spatial import ConvexHull, QhullError
+    try:
+        hull = ConvexHull(np.unique(v, axis=0))
+    except (QhullError, ValueError) as e:
+        raise InputError(f"mesh {path}: its convex hull is flat or degenerate ({str(e).splitlines()[0]})")
+    if hull.volume <= 0:
+        raise InputError(f"mesh {path}: its convex hull has no volume")
+    pts = hull.points[hull.vertices]
+    centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
+    normals = hull.equations[:, :3]
+    offsets = -hull.equations[:, 3] - normals @ centre
+    tris = hull.points[hull.simplices] - centre
+    hid = geo.add_hull(geo.Hull(pts - centre, normals, offsets, tris))
+    _HULL_CACHE[key] = (hid, centre)
+    return hid, centre
 
 
 def _collision_body(link, index, el):
@@ -125,6 +199,15 @@ def _collision_body(link, index, el):
         dims = [r, length / 2, 0]
     elif shape.tag == "sphere":
         kind, dims = SPH, [float(shape.get("radius")), 0, 0]
+    elif shape.tag == "mesh":
+        path = shape.get("resolved_path")
+        if path is None:
+            raise InputError(f"collision {name}: mesh {shape.get('filename')!r} was not resolved")
+        scale = _floats(shape.get("scale") or "1 1 1", 3, name + " mesh scale")
+        hid, centre = mesh_hull(path, scale)
+        local = make_pose(xyz, rpy)
+        local[:3, 3] += local[:3, :3] @ centre
+        return Body(name, link, HULL, [hid, 0, 0], local)
     else:
         raise InputError(f"collision {name}: unsupported geometry {shape.tag}")
     return Body(name, link, kind, dims, make_pose(xyz, rpy))
@@ -164,26 +247,154 @@ class Arm:
         self.hand_links = {l for l in self.links if robot.group_of[l] == last}
 
 
+def resolve_uri(uri, base_dir, search_path, what):
+    """A file named by package://PKG/rest, file:///abs or a path relative to base_dir."""
+    uri = str(uri)
+    if uri.startswith("package://"):
+        rest = uri[len("package://"):]
+        pkg, _, sub = rest.partition("/")
+        for d in search_path:
+            if os.path.isdir(os.path.join(d, pkg)):
+                path = os.path.join(d, pkg, sub)
+                break
+            if os.path.basename(os.path.normpath(d)) == pkg and os.path.isdir(d):
+                path = os.path.join(d, sub)
+                break
+        else:
+            raise InputError(f"{what}: package '{pkg}' of {uri!r} is on no package path (searched {search_path})")
+    elif uri.startswith("file://"):
+        path = uri[len("file://"):]
+    else:
+        path = os.path.join(base_dir, uri)
+    if not os.path.isfile(path):
+        raise InputError(f"{what}: {uri!r}: no such file {path}")
+    return os.path.normpath(path)
+
+
+def _parse_xml(path):
+    try:
+        return ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise InputError(f"{path}: {e}")
+
+
+def _pose_spec(spec, what):
+    spec = spec or {}
+    if not isinstance(spec, dict):
+        raise InputError(f"{what}: pose must be a map with xyz and rpy")
+    xyz = spec.get("xyz", [0, 0, 0])
+    rpy = spec.get("rpy", [0, 0, 0])
+    try:
+        m = make_pose(xyz, rpy)
+    except (TypeError, ValueError, IndexError) as e:
+        raise InputError(f"{what}: {e}")
+    if len(xyz) != 3 or len(rpy) != 3 or not np.all(np.isfinite(m)):
+        raise InputError(f"{what}: expected xyz and rpy of 3 finite numbers")
+    return m
+
+
+def srdf_pairs(path, prefix=""):
+    """The <disable_collisions link1 link2/> pairs of an SRDF, with prefix put before each name."""
+    root = _parse_xml(path)
+    out = set()
+    for el in root.iter("disable_collisions"):
+        a, b = el.get("link1"), el.get("link2")
+        if not a or not b:
+            raise InputError(f"{path}: disable_collisions without link1 and link2")
+        out.add(frozenset((prefix + a, prefix + b)))
+    return out
+
+
+def _urdf_part(path, prefix, search_path):
+    """(link elements, joints, root name) of a URDF with prefixed names and resolved meshes."""
+    root = _parse_xml(path)
+    links = []
+    for l in root.findall("link"):
+        l = copy.deepcopy(l)
+        l.set("name", prefix + l.get("name"))
+        for i, c in enumerate(l.findall("collision")):
+            if c.get("name"):
+                c.set("name", prefix + c.get("name"))
+            for m in c.iter("mesh"):
+                m.set("resolved_path", resolve_uri(m.get("filename"), os.path.dirname(path), search_path,
+                                                   f"{path}: link {l.get('name')} mesh"))
+        links.append(l)
+    joints = []
+    for j in root.findall("joint"):
+        j = copy.deepcopy(j)
+        j.set("name", prefix + j.get("name"))
+        for tag in ("parent", "child"):
+            if j.find(tag) is None:
+                raise InputError(f"{path}: joint {j.get('name')} has no {tag}")
+            j.find(tag).set("link", prefix + j.find(tag).get("link"))
+        joints.append(Joint(j))
+    children = {j.child for j in joints}
+    roots = [l.get("name") for l in links if l.get("name") not in children]
+    if len(roots) != 1:
+        raise InputError(f"{path}: expected one root link, found {roots}")
+    return links, joints, roots[0]
+
+
 class Robot:
     def __init__(self, yaml_path):
         spec = _load_yaml(yaml_path)
-        if not isinstance(spec, dict) or "urdf" not in spec or "arms" not in spec:
-            raise InputError(f"{yaml_path}: robot file needs urdf and arms")
-        urdf = os.path.join(os.path.dirname(os.path.abspath(yaml_path)), spec["urdf"])
-        try:
-            root = ET.parse(urdf).getroot()
-        except (OSError, ET.ParseError) as e:
-            raise InputError(f"{urdf}: {e}")
+        if not isinstance(spec, dict) or "arms" not in spec or not ("urdf" in spec or "parts" in spec):
+            raise InputError(f"{yaml_path}: robot file needs arms and urdf or parts")
+        ydir = os.path.dirname(os.path.abspath(yaml_path))
+        search = [d if os.path.isabs(d) else os.path.join(ydir, d) for d in spec.get("package_path") or []]
+        search += [d for d in os.environ.get("ROS_PACKAGE_PATH", "").split(":") if d]
+        search.append(REPO_ROBOTS)
+        self.package_path = search
+        if "urdf" in spec:
+            urdf = resolve_uri(spec["urdf"], ydir, search, f"{yaml_path}: urdf")
+            link_els, self.joints, cell_root = _urdf_part(urdf, "", search)
+        else:
+            link_els, self.joints, cell_root = [ET.Element("link", name="world")], [], "world"
+        self.srdf_pairs = set()
+        if spec.get("srdf"):
+            self.srdf_pairs |= srdf_pairs(resolve_uri(spec["srdf"], ydir, search, f"{yaml_path}: srdf"))
+        for k, part in enumerate(spec.get("parts") or []):
+            what = f"{yaml_path}: parts[{k}]"
+            if not isinstance(part, dict) or "urdf" not in part:
+                raise InputError(f"{what}: expected a map with urdf")
+            prefix = str(part.get("prefix") or "")
+            path = resolve_uri(part["urdf"], ydir, search, what + " urdf")
+            links, joints, root = _urdf_part(path, prefix, search)
+            parent = str(part.get("parent", cell_root))
+            names = {l.get("name") for l in link_els}
+            if parent not in names:
+                raise InputError(f"{what}: parent {parent!r} is not a link of the cell so far")
+            pose = _pose_spec(part.get("pose"), what + " pose")
+            root_el = next(l for l in links if l.get("name") == root)
+            if root == prefix + "world" and root_el.find("collision") is None:
+                links = [l for l in links if l is not root_el]   # merged into the parent
+                for j in joints:
+                    if j.parent == root:
+                        j.parent, j.origin = parent, pose @ j.origin
+            else:
+                el = ET.Element("joint", name=f"{prefix}{root}__part{k}_fixed", type="fixed")
+                ET.SubElement(el, "parent", link=parent)
+                ET.SubElement(el, "child", link=root)
+                fixed = Joint(el)
+                fixed.origin = pose
+                joints = [fixed] + joints
+            clash = names & {l.get("name") for l in links}
+            clash |= {j.name for j in self.joints} & {j.name for j in joints}
+            if clash:
+                raise InputError(f"{what}: names the cell already has: {sorted(clash)}")
+            link_els += links
+            self.joints += joints
+            if part.get("srdf"):
+                self.srdf_pairs |= srdf_pairs(resolve_uri(part["srdf"], ydir, search, what + " srdf"), prefix)
         self.table_link = spec.get("table_link", "table")
-        self.links = [l.get("name") for l in root.findall("link")]
-        self.joints = [Joint(j) for j in root.findall("joint")]
+        self.links = [l.get("name") for l in link_els]
         self.parent_joint = {j.child: j for j in self.joints}
         self.children = {}
         for j in self.joints:
             self.children.setdefault(j.parent, []).append(j)
         roots = [l for l in self.links if l not in self.parent_joint]
         if len(roots) != 1:
-            raise InputError(f"{urdf}: expected one root link, found {roots}")
+            raise InputError(f"{yaml_path}: expected one root link, found {roots}")
         self.root = roots[0]
         self.order = []          # joints parent-first
         stack = [self.root]
@@ -197,7 +408,7 @@ class Robot:
         for j in self.order:
             self.group_of[j.child] = j.name if j.moving else self.group_of[j.parent]
         self.bodies = []
-        for l in root.findall("link"):
+        for l in link_els:
             for i, c in enumerate(l.findall("collision")):
                 self.bodies.append(_collision_body(l.get("name"), i, c))
         self.arms = {name: Arm(name, a, self) for name, a in spec["arms"].items()}
@@ -209,6 +420,8 @@ class Robot:
             b.arm = arm_of_link.get(b.link)
             b.big = b.arm is None
         self.arm_of_joint = {j.name: a.name for a in self.arms.values() for j in a.joints}
+        self.sampling = spec.get("self_collision_sampling")
+        self.sampled_skips = set()   # filled by resim: link pairs in contact in every own sample
 
     def subtree(self, link):
         out, stack = set(), [link]
