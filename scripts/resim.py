@@ -22,7 +22,11 @@ Rules:
      objects vs cell bodies (not the table while within 1 mm of where the object stood), vs
      every object and arm body (not its own arm's hand links: the links rigidly attached to
      the arm's last moving joint); self: bodies of one arm whose links are not in one rigid
-     group and not parent and child across a joint, minus self_collision_exclusions.
+     group and not parent and child across a joint, minus self_collision_exclusions and the
+     SRDFs' disable_collisions (which are skipped in every category); and when the robot file
+     sets self_collision_sampling, minus the body pairs in contact (depth > 0) in every one of
+     resim's own SELF_SAMPLES seeded uniform configurations of the arm within its joint limits
+     (hulls of neighbouring links that always overlap around their joint), listed in the report.
  (c) limits of every trajectory point (1e-3 relative tolerance): URDF position limits,
      velocity (finite differences) <= URDF velocity, acceleration (second differences over the
      mid-interval times) <= the arm's max_acceleration; a trajectory not starting where its arm
@@ -49,6 +53,50 @@ OWN_MIN_DEPTH = 1e-6          # (a): any overlap; below a micrometre is float no
 APPROACH_RADIUS = 0.09        # (a): TCP within this of its grasp-time position = approach
 TABLE_EXEMPT = 1e-3           # carried object vs table while within this of where it stood
 CHUNK = 4000                  # pair instances per narrow-phase batch
+SELF_SAMPLES = 200            # resim's own configurations for the always-in-contact self pairs
+SELF_SEED = 20261217
+
+
+def self_candidates(robot, arm):
+    """Body pairs of one arm that rule (b) checks, before the sampled skips."""
+    bodies = [b for b in robot.bodies if b.arm == arm.name]
+    out = []
+    for i, a in enumerate(bodies):
+        for b in bodies[i + 1:]:
+            if robot.group_of[a.link] is None and robot.group_of[b.link] is None:
+                continue
+            key = frozenset((a.link, b.link))
+            if robot.adjacent(a.link, b.link) or key in arm.exclusions or key in robot.srdf_pairs:
+                continue
+            if {a.link, b.link} == {arm.open_link, arm.closed_link}:
+                continue            # never there together
+            out.append((a, b))
+    return out
+
+
+def sampled_self_skips(robot, samples=SELF_SAMPLES, seed=SELF_SEED):
+    """Body-name pairs in contact in every one of `samples` uniform configurations of their arm."""
+    rng = np.random.default_rng(seed)
+    skips = set()
+    for arm in robot.arms.values():
+        cands = self_candidates(robot, arm)
+        if not cands:
+            continue
+        lo = np.array([j.lower if j.lower is not None else -2 * math.pi for j in arm.joints])
+        hi = np.array([j.upper if j.upper is not None else 2 * math.pi for j in arm.joints])
+        q = lo + (hi - lo) * rng.random((samples, len(arm.joints)))
+        poses = robot.forward({j.name: q[:, i] for i, j in enumerate(arm.joints)}, samples)
+        for a, b in cands:
+            pa, pb = poses[a.link] @ a.local, poses[b.link] @ b.local
+            d = pa[:, :3, 3] - pb[:, :3, 3]
+            if np.any(np.einsum("ni,ni->n", d, d) >= (a.bound_radius + b.bound_radius) ** 2):
+                continue            # apart in some sample
+            n = samples
+            depth = geo.pair_depth(np.full(n, a.kind), np.tile(a.dims, (n, 1)), pa, np.zeros(n, bool),
+                                   np.full(n, b.kind), np.tile(b.dims, (n, 1)), pb, np.zeros(n, bool))
+            if np.all(depth > 0):
+                skips.add(frozenset((a.name, b.name)))
+    return skips
 
 
 class Entity:
@@ -164,6 +212,7 @@ def build_pairs(rep):
     cell_bodies = [e for e in rep.entities if e.obj is None and e.arm is None]
     objects = [e for e in rep.entities if e.obj is not None]
     pairs = []
+    srdf = robot.srdf_pairs
     for i, a in enumerate(arm_bodies):
         arm = robot.arms[a.arm]
         for c in cell_bodies:
@@ -172,13 +221,18 @@ def build_pairs(rep):
             mount = robot.parent_joint.get(arm.base_link)
             if a.link == arm.base_link and mount is not None and c.link == mount.parent:
                 continue
+            if frozenset((a.link, c.link)) in srdf:
+                continue
             pairs.append((a, c, "arm-cell", a.exists & c.exists))
         for b in arm_bodies[i + 1:]:
             if not (a.moving or b.moving):
                 continue
+            if frozenset((a.link, b.link)) in srdf:
+                continue
             if a.arm != b.arm:
                 pairs.append((a, b, "arm-arm", a.exists & b.exists))
-            elif not robot.adjacent(a.link, b.link) and frozenset((a.link, b.link)) not in arm.exclusions:
+            elif (not robot.adjacent(a.link, b.link) and frozenset((a.link, b.link)) not in arm.exclusions
+                  and frozenset((a.name, b.name)) not in robot.sampled_skips):
                 pairs.append((a, b, "self", a.exists & b.exists))
         for o in objects:
             base = a.exists & o.exists
@@ -387,6 +441,8 @@ def main(argv=None):
             raise model.InputError("--dt must be positive")
         scene = model.Scene(args.scene, robot_dir)
         actions = model.load_plan(args.plan, scene)
+        if scene.robot.sampling is not None:
+            scene.robot.sampled_skips = sampled_self_skips(scene.robot)
         rep = Replay(scene, actions, args.dt)
     except model.InputError as e:
         print(f"resim: bad input: {e}", file=sys.stderr)
@@ -400,6 +456,11 @@ def main(argv=None):
     lines, summary = report(rep, own, other, limits, grasps, args.threshold, args.worst, time.time() - start)
     summary["check_cpu_seconds"] = round(time.process_time() - cpu, 2)
     summary["scene"], summary["plan"] = args.scene, args.plan
+    if scene.robot.sampling is not None:
+        names = sorted(" / ".join(sorted(p)) for p in scene.robot.sampled_skips)
+        summary["self_sampled_skips"] = names
+        lines.insert(0, f"SELF-SKIPPED (in contact in all {SELF_SAMPLES} own samples): "
+                        f"{', '.join(names) if names else 'none'}")
     for line in lines:
         print(line)
     print(f"SUMMARY {os.path.basename(args.plan)}: {'VALID' if summary['valid'] else 'INVALID'}; "
