@@ -92,6 +92,9 @@ def sampled_self_skips(robot, samples=SELF_SAMPLES, seed=SELF_SEED):
             if np.any(np.einsum("ni,ni->n", d, d) >= (a.bound_radius + b.bound_radius) ** 2):
                 continue            # apart in some sample
             n = samples
+            kinds = (np.full(n, a.kind), np.tile(a.dims, (n, 1)), pa, np.full(n, b.kind), np.tile(b.dims, (n, 1)), pb)
+            if np.any(geo.separated(*kinds)):
+                continue            # apart in some sample
             depth = geo.pair_depth(np.full(n, a.kind), np.tile(a.dims, (n, 1)), pa, np.zeros(n, bool),
                                    np.full(n, b.kind), np.tile(b.dims, (n, 1)), pb, np.zeros(n, bool))
             if np.all(depth > 0):
@@ -283,7 +286,8 @@ def narrow_phase(rep, pairs, threshold):
     """Instances (pair index, time index, depth) that may exceed their floor, with their depth.
 
     Broad phase: bounding spheres, then the bound depth <= R_A - SDF_B(centre_A) (and the same
-    with A and B swapped), valid because every witness of A lies within R_A of its centre."""
+    with A and B swapped), valid because every witness of A lies within R_A of its centre; for
+    pairs with a hull also a separating-plane test (geo.separated: separated means depth < 0)."""
     keep = []
     for k, (a, b, cat, mask) in enumerate(pairs):
         floor = 0.0 if cat == "own" else threshold
@@ -297,6 +301,13 @@ def narrow_phase(rep, pairs, threshold):
         ub = np.minimum(a.body.bound_radius - _sdf_at(b.body, pb, pa[:, :3, 3]),
                         b.body.bound_radius - _sdf_at(a.body, pa, pb[:, :3, 3]))
         sel = ub > floor
+        if sel.any() and geo.HULL in (a.body.kind, b.body.kind):
+            # hulls: a separating plane (support functions on a few axes) proves depth < 0
+            rows = np.nonzero(sel)[0]
+            n = len(rows)
+            sep = geo.separated(np.full(n, a.body.kind), np.tile(a.body.dims, (n, 1)), pa[rows],
+                                np.full(n, b.body.kind), np.tile(b.body.dims, (n, 1)), pb[rows])
+            sel[rows[sep]] = False
         if sel.any():
             keep.append((k, idx[sel], pa[sel], pb[sel], floor))
     if not keep:

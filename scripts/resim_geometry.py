@@ -79,10 +79,60 @@ def hull_sdf_bound(ids, p):
     out = np.empty(len(p))
     ids = ids.astype(int)
     for h in np.unique(ids):
-        m = ids == h
+        rows = np.nonzero(ids == h)[0]
         hull = HULLS[h]
-        out[m] = (p[m] @ hull.normals.T - hull.offsets).max(axis=1)
+        for lo in range(0, len(rows), 20000):
+            r = rows[lo:lo + 20000]
+            out[r] = (p[r] @ hull.normals.T - hull.offsets).max(axis=1)
     return out
+
+
+def support_local(kind, dims, d):
+    """Support function max_{x in shape} d.x of shapes (N,) in their local frames, directions d (N,3)."""
+    out = np.empty(len(d))
+    m = kind == BOX
+    if m.any():
+        out[m] = (np.abs(d[m]) * dims[m]).sum(axis=1)
+    m = kind == CYL
+    if m.any():
+        out[m] = dims[m, 0] * np.hypot(d[m, 0], d[m, 1]) + dims[m, 1] * np.abs(d[m, 2])
+    m = kind == CAP
+    if m.any():
+        out[m] = dims[m, 0] * np.linalg.norm(d[m], axis=1) + dims[m, 1] * np.abs(d[m, 2])
+    m = kind == SPH
+    if m.any():
+        out[m] = dims[m, 0] * np.linalg.norm(d[m], axis=1)
+    m = kind == HULL
+    if m.any():
+        ids = dims[m, 0].astype(int)
+        rows = np.nonzero(m)[0]
+        for h in np.unique(ids):
+            r = rows[ids == h]
+            out[r] = (d[r] @ HULLS[h].vertices.T).max(axis=1)
+    return out
+
+
+def separated(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b):
+    """(N,) True where a plane separates A and B strictly (then every depth above is < 0).
+
+    Tried axes: the centre line, A's and B's local axes. Along a unit axis u the gap is
+    u.(c_B - c_A) - support_A(u) - support_B(-u); a positive gap on any axis separates."""
+    n = len(kind_a)
+    sep = np.zeros(n, bool)
+    if n == 0:
+        return sep
+    dc = pose_b[:, :3, 3] - pose_a[:, :3, 3]
+    norm = np.linalg.norm(dc, axis=1)
+    axes = [np.where(norm[:, None] > 0, dc / np.where(norm > 0, norm, 1)[:, None], np.array([0.0, 0, 1]))]
+    for k in range(3):
+        axes += [pose_a[:, :3, k], pose_b[:, :3, k]]
+    for u in axes:
+        for sgn in (1.0, -1.0):
+            v = sgn * u
+            sa = support_local(kind_a, dims_a, np.einsum("nji,nj->ni", pose_a[:, :3, :3], v))
+            sb = support_local(kind_b, dims_b, np.einsum("nji,nj->ni", pose_b[:, :3, :3], -v))
+            sep |= np.einsum("ni,ni->n", v, dc) - sa - sb > 0
+    return sep
 
 
 def point_triangle_distance(p, a, b, c):
@@ -184,12 +234,10 @@ def initial_patches(kind, dims):
             grid(s, 0, r, -math.pi, math.pi, r, 2 * math.pi * r)
     elif kind == CAP:
         grid(SEGMENT, -dims[1], dims[1], 0, 0, 2 * dims[1], 0)
-    elif kind == HULL:
+    elif kind == HULL:                  # one patch per triangle: the first pass prunes most
         h = int(dims[0])
-        tri = HULLS[h].triangles
-        edge = np.linalg.norm(tri - np.roll(tri, 1, axis=1), axis=2).max(axis=1)
-        for k, e in enumerate(edge):
-            grid(TRIANGLE + TRI_START[h] + k, 0.0, 1.0, 0.0, 1.0, e, e)
+        for k in range(len(HULLS[h].triangles)):
+            rows.append((TRIANGLE + TRI_START[h] + k, 0.5, 0.5, 0.5, 0.5))
     else:
         rows.append((CENTRE, 0.0, 0.0, 0.0, 0.0))
     return np.array(rows, float)

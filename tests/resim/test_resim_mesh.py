@@ -140,3 +140,17 @@ def test_srdf_pairs_prefixed(tmp_path):
     (tmp_path / "a.srdf").write_text('<robot name="a"><disable_collisions link1="x" link2="y" reason="Adjacent"/>'
                                      '</robot>')
     assert model.srdf_pairs(str(tmp_path / "a.srdf"), "R1_") == {frozenset(("R1_x", "R1_y"))}
+
+
+def test_separating_axes_only_prune_disjoint_pairs(tmp_path):
+    hid, _ = cube_hull(tmp_path, (1, 2, 0.5))
+    rng = np.random.default_rng(5)
+    n = 400
+    pa = np.stack([model.make_pose(rng.uniform(-0.3, 0.3, 3), rng.uniform(-3, 3, 3)) for _ in range(n)])
+    for kind, dims in ((geo.HULL, [hid, 0, 0]), (geo.BOX, [0.1, 0.05, 0.08]), (geo.CAP, [0.03, 0.1, 0]),
+                       (geo.CYL, [0.05, 0.1, 0]), (geo.SPH, [0.07, 0, 0])):
+        ka, da = np.full(n, geo.HULL), np.tile([hid, 0, 0], (n, 1))
+        kb, db = np.full(n, kind), np.tile(dims, (n, 1))
+        sep = geo.separated(ka, da, pa, kb, db, np.tile(np.eye(4), (n, 1, 1)))
+        d = geo.pair_depth(ka, da, pa, np.zeros(n, bool), kb, db, np.tile(np.eye(4), (n, 1, 1)), np.zeros(n, bool))
+        assert sep.any() and not np.any(sep & (d > 0)), kind
