@@ -33,7 +33,9 @@ Rules:
      is, a zero-duration step that moves, or overlapping trajectories of one arm.
  (d) at each grasp_t the TCP distance to the object's listed grasps, else its axis (cylinder;
      box: its most vertical local axis), else centre (sphere): reported, > 5 mm flagged.
-Depths: see resim_geometry (exact SDFs, branch and bound to EPS = 0.25 mm).
+Depths: see resim_geometry (exact SDFs, branch and bound to EPS = 0.25 mm). Robot files
+composed from parts, package:// meshes and SRDFs are read by resim_model; a collision mesh (STL)
+is its convex hull, as docs/robots.md says Duet collides with.
 """
 import argparse
 import json
@@ -405,6 +407,7 @@ def report(rep, own, other, limits, grasps, threshold, worst, elapsed):
     summary["check_seconds"] = round(elapsed, 2)
     summary["max_body_step_mm"] = round(rep.body_step_bound() * 1e3, 3)
     summary["sampling_eps_mm"] = geo.EPS * 1e3
+    summary["unresolved_bound_mm"] = round(geo.UNRESOLVED["worst"] * 1e3, 3)
     summary["hand_preshapes"] = any(a.open_link or a.closed_link for a in rep.robot.arms.values())
     summary["worst_findings"] = listed + [dict(g, rule="grasp") for g in grasps if g["flag"]]
     return lines, summary
@@ -472,6 +475,9 @@ def main(argv=None):
         summary["self_sampled_skips"] = names
         lines.insert(0, f"SELF-SKIPPED (in contact in all {SELF_SAMPLES} own samples): "
                         f"{', '.join(names) if names else 'none'}")
+    if summary["unresolved_bound_mm"] > 0:
+        lines.append(f"UNRESOLVED: patches dropped beyond {geo.MAX_PATCHES // 4} per pair could exceed the "
+                     f"reported depth by up to {summary['unresolved_bound_mm']} mm")
     for line in lines:
         print(line)
     print(f"SUMMARY {os.path.basename(args.plan)}: {'VALID' if summary['valid'] else 'INVALID'}; "
