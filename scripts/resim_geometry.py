@@ -43,6 +43,7 @@ INITIAL_PATCH = 0.05          # initial patches are at most about this long (met
 REL = 0.02                    # an overlap already found is refined to 2 % of its depth
 MAX_PATCHES = 256             # per pair: beyond this the lowest-bound patches are dropped, and
                               # their bound is kept in UNRESOLVED (flat face-on-face overlaps)
+HULL_MAX_PATCHES = 4096        # the same cap for a hull's surface patches
 UNRESOLVED = {"worst": 0.0}   # largest (bound of a dropped patch - reported depth) seen, metres
 
 # patch surfaces: 0-5 box faces (axis = s // 2, sign = +1 for even s), 6 cylinder side,
@@ -128,10 +129,13 @@ def separated(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b):
         axes += [pose_a[:, :3, k], pose_b[:, :3, k]]
     for u in axes:
         for sgn in (1.0, -1.0):
-            v = sgn * u
-            sa = support_local(kind_a, dims_a, np.einsum("nji,nj->ni", pose_a[:, :3, :3], v))
-            sb = support_local(kind_b, dims_b, np.einsum("nji,nj->ni", pose_b[:, :3, :3], -v))
-            sep |= np.einsum("ni,ni->n", v, dc) - sa - sb > 0
+            r = np.nonzero(~sep)[0]          # only the pairs not separated yet
+            if not len(r):
+                return sep
+            v = sgn * u[r]
+            sa = support_local(kind_a[r], dims_a[r], np.einsum("nji,nj->ni", pose_a[r, :3, :3], v))
+            sb = support_local(kind_b[r], dims_b[r], np.einsum("nji,nj->ni", pose_b[r, :3, :3], -v))
+            sep[r] |= np.einsum("ni,ni->n", v, dc[r]) - sa - sb > 0
     return sep
 
 
@@ -317,6 +321,9 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
         rows.append(np.tile(t, (len(members), 1)))
     inst = np.concatenate(inst)
     cells = np.concatenate(rows)
+    # patches kept per instance: MAX_PATCHES // 4, and for a hull HULL_MAX_PATCHES (its first
+    # pass starts from one patch per triangle; dropping them would leave the bound unresolved)
+    cap = np.where(np.asarray(kind_a) == HULL, HULL_MAX_PATCHES, MAX_PATCHES // 4)
     while len(inst):
         s, c0, c1, h0, h1 = cells.T
         p, rho, ball = patch_points(kind_a[inst], dims_a[inst], s, c0, c1, h0, h1)
@@ -334,11 +341,11 @@ def depth_of_in(kind_a, dims_a, pose_a, kind_b, dims_b, pose_b, floor=0.0):
         if not keep.any():
             break
         inst, cells, ub = inst[keep], cells[keep], ub[keep]
-        if np.bincount(inst).max() > MAX_PATCHES // 4:
+        if (np.bincount(inst, minlength=n) > cap).any():
             order = np.lexsort((-ub, inst))
             inst, cells, ub = inst[order], cells[order], ub[order]
             first = np.searchsorted(inst, inst, side="left")
-            over = (np.arange(len(inst)) - first) >= MAX_PATCHES // 4
+            over = (np.arange(len(inst)) - first) >= cap[inst]
             if over.any():
                 gap = ub[over] - best[inst[over]]
                 UNRESOLVED["worst"] = max(UNRESOLVED["worst"], float(gap.max()))
