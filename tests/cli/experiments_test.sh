@@ -140,6 +140,28 @@ PY
   else
     fail "tampered official/experiment1: resim exited $rc: $(tail -5 "$tmp/resim")"
   fi
+  # and R1's shoulder lift raised by up to 0.5 rad (0.5 sin^2, zero at both ends) on its first
+  # approach: the wrist_3 hull goes into the table top
+  /usr/bin/python3 - "$plan" "$tmp/shifted.json" <<'PY'
+import json, math, sys
+plan = json.load(open(sys.argv[1]))
+act = next(s["R1"] for s in plan["steps"] if s.get("R1"))
+traj = act["trajectory"]
+j = traj["joint_names"].index("R1_shoulder_lift_joint")
+t0, t1 = traj["points"][0]["t"], act["grasp_t"]
+for p in traj["points"]:
+    if t0 <= p["t"] <= t1:
+        p["q"][j] += 0.5 * math.sin(math.pi * (p["t"] - t0) / (t1 - t0)) ** 2
+json.dump(plan, open(sys.argv[2], "w"))
+PY
+  /usr/bin/python3 "$src/scripts/resim.py" "$src/data/scenes/official/experiment1.yaml" "$tmp/shifted.json" \
+    --robot-dir "$src/data/robots" >"$tmp/resim" 2>&1
+  rc=$?
+  if [ "$rc" -eq 1 ] && grep -q 'PENETRATION arm-cell: R1_wrist_3_link_0 / table_top' "$tmp/resim"; then
+    echo "ok: resim flags R1's wrist_3 hull in the table: $(grep 'R1_wrist_3_link_0 / table_top' "$tmp/resim")"
+  else
+    fail "shifted official/experiment1: resim exited $rc: $(tail -5 "$tmp/resim")"
+  fi
 fi
 
 "$duet" plan "$src/data/scenes/clutter/shelf.yaml" --budget 300 --json "$tmp/small.json" -q 2>/dev/null
