@@ -21,6 +21,9 @@ add_test(NAME cli.experiments COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiments
 # Mutations of a real plan, one per validator rule: each must fail validation.
 add_test(NAME cli.mutations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.experiments PROPERTIES TIMEOUT 600)
+# The shipped scenes on the official UR5 cell (meshes, parts): plan, validate, resim, mutations.
+add_test(NAME cli.official COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/official_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.official PROPERTIES TIMEOUT 900)
 set_tests_properties(cli.mutations PROPERTIES TIMEOUT 300)
 # The independent re-simulation's own kernels and whole-plan cases (scripts/resim*.py).
 add_test(NAME resim.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/resim)
