@@ -2,6 +2,7 @@
 # With DUET_FUZZ (Clang) each is a libFuzzer binary and ctest runs it for DUET_FUZZ_SECONDS
 # from its seed corpus; in every build it replays its seed corpus (corpus/<name>) and each of
 # its regression inputs (regressions/<name>/*, one test each: inputs that once failed).
+# Labels: fuzz_replay (seed and regression replays, in CI's sanitizer stage), fuzz_run.
 set(DUET_FUZZ_TARGETS scene robot problem plan_json abstract_plan)
 set(DUET_FUZZ_SECONDS 30 CACHE STRING "Seconds ctest runs each fuzz target (DUET_FUZZ builds)")
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
@@ -32,7 +33,7 @@ foreach(name ${DUET_FUZZ_TARGETS})
       COMMAND ${CMAKE_COMMAND} -E env ${env}
         bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --binary $<TARGET_FILE:${target}>
         ${name} ${DUET_FUZZ_SECONDS})
-    set_tests_properties(fuzz.${name}.run PROPERTIES TIMEOUT 600)
+    set_tests_properties(fuzz.${name}.run PROPERTIES TIMEOUT 600 LABELS fuzz_run)
   endif()
-  set_tests_properties(${tests} PROPERTIES TIMEOUT 300 ENVIRONMENT ${env})
+  set_tests_properties(${tests} PROPERTIES TIMEOUT 300 ENVIRONMENT ${env} LABELS fuzz_replay)
 endforeach()
