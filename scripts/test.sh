@@ -4,16 +4,24 @@
 #   scripts/test.sh --all [CTEST_ARGS...]       the Release suite, then the ASan + UBSan suite
 #                                               with 30 s of each fuzz target (build-asan/)
 #   scripts/test.sh --sanitize [CTEST_ARGS...]  the ASan + UBSan suite only
+#   scripts/test.sh --sanitize-ci               CI's sanitizer stage (.ci/run, after the Release
+#                                               suite): ASan + UBSan build of the five fuzz
+#                                               targets only (the scene, robot/URDF, problem and
+#                                               plan JSON parsers and the abstract planner) and
+#                                               the ctest label fuzz_replay (every seed corpus and
+#                                               every regression input replayed)
 #   scripts/test.sh --tsan                      the threaded tests under TSan (build-tsan/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-# The sanitizer stage is not in CI's default yet: its first full run on this 2-core machine has
-# not been measured within CI's time (docs/hardening.md).
+# CI (.ci/run) runs the Release suite and then --sanitize-ci; the whole ASan + UBSan suite and
+# the fuzz runs are left to --sanitize / --all, as they do not fit CI's 20 minutes on 2 cores.
+# Measured figures and the commands that made them: docs/hardening.md, "Session 6".
 mode=release
 case ${1:-} in
   --all) mode=all; shift ;;
   --release) mode=release; shift ;;
   --sanitize) mode=sanitize; shift ;;
+  --sanitize-ci) mode=sanitize_ci; shift ;;
   --tsan) mode=tsan; shift ;;
 esac
 jobs=$(nproc)
@@ -24,14 +32,25 @@ release() {
   ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
 }
 
+# Leaks are checked (LeakSanitizer is part of ASan); the first report of either sanitizer
+# fails the test that made it.
+sanitizer_env=(
+  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+)
+
 sanitize() {
   local build=${DUET_ASAN_BUILD_DIR:-$root/build-asan}
   "$root/scripts/build.sh" --sanitize
-  # Leaks are checked (LeakSanitizer is part of ASan); the first report of either sanitizer
-  # fails the test that made it.
-  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
-  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
+  env "${sanitizer_env[@]}" ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
+}
+
+sanitize_ci() {
+  local build=${DUET_ASAN_BUILD_DIR:-$root/build-asan} targets=()
+  for t in $("$root/scripts/fuzz.sh" --list); do targets+=("fuzz_$t"); done
+  "$root/scripts/build.sh" --sanitize --target "${targets[@]}"
+  env "${sanitizer_env[@]}" ctest --test-dir "$build" --output-on-failure -j"$jobs" \
+    -L '^fuzz_replay$' "$@"
 }
 
 tsan() {
@@ -57,5 +76,6 @@ case $mode in
   all) release "$@"; sanitize "$@" ;;
   release) release "$@" ;;
   sanitize) sanitize "$@" ;;
+  sanitize_ci) sanitize_ci "$@" ;;
   tsan) tsan ;;
 esac
