@@ -15,7 +15,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # CI (.ci/run) runs the Release suite and then --sanitize-ci; the whole ASan + UBSan suite and
 # the fuzz runs are left to --sanitize / --all, as they do not fit CI's 20 minutes on 2 cores.
-# Measured figures and the commands that made them: docs/hardening.md, "Session 6".
+# Measured (docs/hardening.md, "Session 6"; shared 2-core machine at load 6 to 9, nice -n 19):
+# `time nice -n 19 scripts/test.sh --sanitize-ci` on a built build-asan/: 4.7 s, 9 tests passed
+# (ctest 0.83 s). Its cold build (libraries + 5 fuzz programs, ASan + UBSan) reached 12 % in
+# 10 min under that load and was stopped: the stage's time on an idle CI machine is not yet shown.
 mode=release
 case ${1:-} in
   --all) mode=all; shift ;;
