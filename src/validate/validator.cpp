@@ -13,28 +13,15 @@
 
 #include "duet/core/error.hpp"
 #include "replay_geometry.hpp"
+#include "replay_support.hpp"
 
 namespace duet::validate {
 namespace {
 
+using detail::fmt;
 using detail::Geom;
-
-std::string fmt(double v, int digits = 3) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
-
-JointVector interpolate(const ReplayTrajectory& traj, double t) {
-  if (t <= traj.t.front()) return traj.q.front();
-  if (t >= traj.t.back()) return traj.q.back();
-  const auto it = std::upper_bound(traj.t.begin(), traj.t.end(), t);
-  const std::size_t k = static_cast<std::size_t>(it - traj.t.begin());
-  const double u = (t - traj.t[k - 1]) / (traj.t[k] - traj.t[k - 1]);
-  return traj.q[k - 1] + u * (traj.q[k] - traj.q[k - 1]);
-}
+using detail::inQuotes;
+using detail::interpolate;
 
 /// One action of one arm, on the plan's clock.
 struct ArmAction {
