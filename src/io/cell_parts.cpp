@@ -114,8 +114,10 @@ void addPart(ComposedCell& out, const Value& node, const YamlReader& reader,
       reader.fields(node, {"urdf", "prefix", "parent", "pose", "srdf"}, "a part of the cell");
   urdf::ModelInterface& cell = *out.model;
   const Value& urdf_node = reader.required(f, node, "urdf", "a URDF file name");
-  const auto [file, text] = readPartFile(urdf_node, "URDF", reader, base_dir, search);
-  const urdf::ModelInterfaceSharedPtr part = parseUrdfText(text, file, reader, urdf_node);
+  // Not a structured binding: clang 14 (the sanitizer builds) cannot capture one in a lambda.
+  const auto read = readPartFile(urdf_node, "URDF", reader, base_dir, search);
+  const auto& file = read.first;
+  const urdf::ModelInterfaceSharedPtr part = parseUrdfText(read.second, file, reader, urdf_node);
   const Value* prefix_node = YamlReader::optional(f, "prefix");
   const std::string prefix = prefix_node ? reader.string(*prefix_node, "a name prefix") : "";
   const Value* parent_node = YamlReader::optional(f, "parent");
