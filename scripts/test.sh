@@ -18,7 +18,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # Measured (docs/hardening.md, "Session 6"; shared 2-core machine at load 6 to 9, nice -n 19):
 # `time nice -n 19 scripts/test.sh --sanitize-ci` on a built build-asan/: 4.7 s, 9 tests passed
 # (ctest 0.83 s). Its cold build (libraries + 5 fuzz programs, ASan + UBSan) reached 12 % in
-# 10 min under that load and was stopped: the stage's time on an idle CI machine is not yet shown.
+# 10 min under that load and was stopped. A fresh clone's whole .ci/run (9516010, this VM, ccache
+# warm for the Release build only): 16 min 48 s, of which the sanitizer stage ~4 min (its cold
+# build, then 9 replays in 1.1 s).
 mode=release
 case ${1:-} in
   --all) mode=all; shift ;;
