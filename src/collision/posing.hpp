@@ -18,7 +18,12 @@ struct Query {
 
   Query(const CollisionModel& model, CollisionContext& context);
 
-  bool touch(const Body& x, const Body& y) {
+  /// Most pairs fail the box test: it is inlined at every call, the rest is one call.
+  [[gnu::always_inline]] bool touch(const Body& x, const Body& y) {
+    if (m.settings.broad_phase && !x.box.overlaps(y.box)) return false;
+    return touchBeyondBoxes(x, y);
+  }
+  [[gnu::noinline]] bool touchBeyondBoxes(const Body& x, const Body& y) {
     return detail::touch(x, y, m.settings.broad_phase, fcl);
   }
 
