@@ -17,7 +17,9 @@ target_link_libraries(duet_ompl INTERFACE ${OMPL_LIBRARIES})
 
 add_library(duet_urdfdom INTERFACE)
 target_include_directories(duet_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(duet_urdfdom INTERFACE ${urdfdom_LIBRARIES})
+# urdfdom's headers are TinyXML's (liburdfdom-dev depends on libtinyxml-dev); Duet reads the
+# joints' tree with it before urdfdom builds one (src/io/cell_parts.cpp).
+target_link_libraries(duet_urdfdom INTERFACE ${urdfdom_LIBRARIES} tinyxml)
 
 if(DUET_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libfcl-dev libccd-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev libtinyxml-dev
   libgtest-dev libgmock-dev libbenchmark-dev graphviz
   libassimp-dev libqhull-dev   # robot meshes and their convex hulls
   python3-numpy python3-yaml python3-pytest python3-scipy

@@ -51,9 +51,9 @@ sanitize() {
 }
 
 sanitize_ci() {
-  local build=${DUET_ASAN_BUILD_DIR:-$root/build-asan} targets=()
+  local build=${DUET_ASAN_REPLAY_BUILD_DIR:-$root/build-asan-replay} targets=()
   for t in $("$root/scripts/fuzz.sh" --list); do targets+=("fuzz_$t"); done
-  "$root/scripts/build.sh" --sanitize --target "${targets[@]}"
+  "$root/scripts/build.sh" --sanitize-replay --target "${targets[@]}"
   env "${sanitizer_env[@]}" ctest --test-dir "$build" --output-on-failure -j"$jobs" \
     -L '^fuzz_replay$' "$@"
 }
@@ -65,6 +65,9 @@ tsan() {
   export DUET_DATA_DIR=$root/data
   "$build/tests/duet_planning_tests"
   "$build/tests/duet_task_tests"
+  # Eight threads on one collision model; worlds loaded and planned on four threads at once.
+  "$build/tests/duet_collision_tests" --gtest_filter='CollisionContext.*'
+  "$build/tests/duet_io_tests" --gtest_filter='ConcurrentWorlds.*'
   local out
   out=$(mktemp -d)
   trap 'rm -rf "$out"' RETURN

@@ -1,10 +1,12 @@
 #include "cell_parts.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 
 #include "duet/core/error.hpp"
 #include "duet/io/robot_io.hpp"
@@ -196,6 +198,50 @@ void addPart(ComposedCell& out, const Value& node, const YamlReader& reader,
   }
 }
 
+/// The joints' parent and child links must form a tree: urdfdom links a joint whose child is
+/// its own parent (or any cycle) into shared pointers that are never freed, and may accept a
+/// cycle beside the tree. Returns what is wrong ("" when nothing is, or when the XML does not
+/// parse: urdfdom then rejects it before building links).
+std::string urdfTreeProblem(const std::string& text) {
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return "";
+  std::map<std::string, std::string> parent_of, joint_of;  // child link -> parent link, joint
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* p = parent ? parent->Attribute("link") : nullptr;
+    const char* c = child ? child->Attribute("link") : nullptr;
+    if (!p || !c) continue;  // urdfdom rejects it
+    const std::string joint = inQuotes(j->Attribute("name") ? j->Attribute("name") : "");
+    if (std::string(p) == c)
+      return "joint " + joint + " has link " + inQuotes(c) + " as both its parent and its child";
+    const auto [at, inserted] = parent_of.emplace(c, p);
+    if (!inserted)
+      return "link " + inQuotes(c) + " is the child of two joints, " + joint_of[c] + " and " +
+             joint;
+    joint_of[c] = joint;
+  }
+  // Walk up from each link, marking the walk; meeting the walk's own mark again is a cycle.
+  std::map<std::string, int> walk_of;  // 0: not reached; otherwise the walk that reached it
+  int walk = 0;
+  for (const auto& start : parent_of) {
+    ++walk;
+    for (std::string link = start.first;;) {
+      int& mark = walk_of[link];
+      if (mark == walk) return "the joints form a cycle through link " + inQuotes(link);
+      if (mark != 0) break;  // an earlier walk went on from here and found no cycle
+      mark = walk;
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second;
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 Pose toPose(const urdf::Pose& p) {
@@ -230,6 +276,9 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& text, const std::
     reader.fail(node.line, node.path,
                 "a URDF nested at most " + std::to_string(kMaxUrdfDepth) + " deep",
                 "deeper nesting");
+  if (const std::string problem = urdfTreeProblem(text); !problem.empty())
+    reader.fail(node.line, node.path, "a URDF whose joints form a tree",
+                inQuotes(file) + ", where " + problem);
   // urdfdom logs its own errors through console_bridge; Duet reports one line of its own.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);

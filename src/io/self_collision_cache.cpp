@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -129,7 +130,11 @@ void writeEntry(const fs::path& file, const std::string& key, const robot::ArmMo
   const std::string body = out.str();
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
-  const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
+  // One scratch file per process and write: threads of one process (Python's, with the GIL
+  // released) may store the same entry at once.
+  static std::atomic<unsigned> writes{0};
+  const fs::path tmp =
+      file.string() + ".tmp" + std::to_string(::getpid()) + "." + std::to_string(++writes);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     f << body << "checksum " << hex(fnv1a(body)) << "\n";

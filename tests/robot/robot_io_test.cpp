@@ -161,5 +161,43 @@ TEST(RobotIo, Errors) {
               "(ur_kinematics: true), got 3 joints, not 6");
 }
 
+// A URDF's joints must form a tree; each of these once reached urdfdom, which leaks the links
+// of a cycle (tests/fuzz/regressions/robot/urdfdom_parse_leak, under ASan) or accepts one beside
+// the tree.
+TEST(RobotIo, RefusesJointsThatDoNotFormATree) {
+  const auto urdf = [](const std::string& joints) {
+    return "<robot name='t'><link name='world'/><link name='a'/><link name='b'/><link "
+           "name='c'/>" +
+           joints + "</robot>";
+  };
+  const auto joint = [](const std::string& name, const std::string& parent,
+                        const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" +
+           child + "'/></joint>";
+  };
+  const struct {
+    std::string file, joints, problem;
+  } cases[] = {
+      {"self.urdf", joint("j0", "world", "a") + joint("j1", "a", "a"),
+       "joint 'j1' has link 'a' as both its parent and its child"},
+      {"two_parents.urdf",
+       joint("j0", "world", "a") + joint("j1", "a", "b") + joint("j2", "world", "b"),
+       "link 'b' is the child of two joints, 'j1' and 'j2'"},
+      {"cycle.urdf", joint("j0", "world", "a") + joint("j1", "b", "c") + joint("j2", "c", "b"),
+       "the joints form a cycle through link "},
+  };
+  for (const auto& c : cases) {
+    const std::string path = writeFile(c.file, urdf(c.joints));
+    const std::string yaml = writeFile(c.file + ".yaml", "urdf: " + path + "\narms: {}\n");
+    const std::string message = errorOf(yaml);
+    EXPECT_NE(message.find(c.file +
+                           ".yaml:1: key 'urdf': expected a URDF whose joints form a "
+                           "tree, got '" +
+                           path + "', where " + c.problem),
+              std::string::npos)
+        << message;
+  }
+}
+
 }  // namespace
 }  // namespace duet::io
