@@ -116,4 +116,13 @@ inline scene::Object cylinder(const std::string& id, double x, double y, double 
   return o;
 }
 
+/// A one-joint arm's configuration.
+inline JointVector q1(double a) { return JointVector::Constant(1, a); }
+
+/// Arm 0: one joint at (0, 0, 0.5); its capsule (r 0.05) spans x in [0.1, 0.5] at y = 0,
+/// z = 0.5 when q = 0. Arm 1 is parked at y = 2.
+inline robot::RobotModel oneJointCell() {
+  return cell(oneJointArm("R1", translation(0, 0, 0.5)), oneJointArm("R2", translation(0, 2, 0.5)));
+}
+
 }  // namespace duet::testing
