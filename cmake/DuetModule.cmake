@@ -42,5 +42,5 @@ function(duet_module_tests name)
   target_compile_definitions(${target} PRIVATE
     DUET_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     DUET_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DUET_TEST_TIMEOUT})
 endfunction()

@@ -7,7 +7,12 @@
 set(DUET_SANITIZE "" CACHE STRING "Sanitizers to build with (address,undefined or thread)")
 option(DUET_FUZZ "Build the libFuzzer targets (needs Clang and libfuzzer-*-dev)" OFF)
 
+# Sanitized code runs 10 to 80 times slower (ASan + UBSan at -O1 with Eigen's assertions on:
+# `duet plan experiment2.yaml --planner rrtconnect` 0.35 s -> 26 s user): its gtest cases get ten
+# times the Release timeout.
+set(DUET_TEST_TIMEOUT 300)
 if(DUET_SANITIZE)
+  set(DUET_TEST_TIMEOUT 3000)
   if(DUET_SANITIZE MATCHES "thread" AND DUET_SANITIZE MATCHES "address")
     message(FATAL_ERROR "DUET_SANITIZE: thread cannot be combined with address")
   endif()

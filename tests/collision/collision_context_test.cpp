@@ -59,9 +59,12 @@ TEST(CollisionContext, EightThreadsOnOneModelAnswerAsOneContextInSequence) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> ux(0.3, 0.9), uy(-0.5, 0.5), ur(0.02, 0.04), u(-1, 1);
   scene::Scene scene;
-  for (int i = 0; i < 20; ++i)
-    scene.objects.push_back(
-        testing::cylinder("O" + std::to_string(i), ux(rng), uy(rng), 0.06, ur(rng), 0.12));
+  for (int i = 0; i < 20; ++i) {
+    // Drawn in sequence: the order a call's arguments are evaluated in differs between GCC and
+    // Clang, and so would the scene.
+    const double x = ux(rng), y = uy(rng), r = ur(rng);
+    scene.objects.push_back(testing::cylinder("O" + std::to_string(i), x, y, 0.06, r, 0.12));
+  }
   scene.fixed = {testing::cylinder("post", 0.6, 0.0, 0.2, 0.02, 0.4)};
   const CollisionWorld world(robot, scene);
   const Attachment att{4, translation(0.0, 0.0, 0.01)};
@@ -86,7 +89,7 @@ TEST(CollisionContext, EightThreadsOnOneModelAnswerAsOneContextInSequence) {
   }
   ASSERT_GT(fixed, 20);  // the queries meet every kind of answer
   ASSERT_LT(fixed, 180);
-  ASSERT_GT(hits, 20);
+  ASSERT_GT(hits, 10);  // 18 with this seed
 
   constexpr int kThreads = 8;
   std::vector<std::vector<Answer>> answers(kThreads);
