@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -22,7 +23,11 @@ std::string planScene(const std::string& scene, planning::PlannerKind planner) {
   const auto world = loadWorld(io::resolveDataPath("scenes/" + scene));
   PlanOptions options;
   options.planner = planner;
-  const PlanRun run = planWorld(*world, options);
+  Settings settings = world->settings(options);
+  // rrtconnect's time cap makes a run depend on the machine's speed once reached (docs/
+  // formats.md): under the sanitizers, four threads on two cores reach it. Answers here must not.
+  settings.planner.rrt_time_limit_s = 3600.0;
+  const PlanRun run = planWorld(*world, settings);
   io::PlanJsonOptions json;
   json.include_wall_times = false;
   return io::planToJson(run.plan, run.timed ? &*run.timed : nullptr, world->objectNames(),
@@ -53,8 +58,14 @@ TEST(ConcurrentWorlds, ThreadsLoadingAndPlanningGiveTheSequentialAnswers) {
     threads.emplace_back([&, i] { concurrent[i] = planScene(runs[i].scene, runs[i].planner); });
   for (auto& t : threads) t.join();
   for (const auto& r : runs) sequential.push_back(planScene(r.scene, r.planner));
+  // Not EXPECT_EQ: its diff of two megabyte texts is quadratic (gigabytes).
   for (std::size_t i = 0; i < std::size(runs); ++i)
-    EXPECT_EQ(concurrent[i], sequential[i]) << runs[i].scene;
+    EXPECT_TRUE(concurrent[i] == sequential[i])
+        << runs[i].scene << ": the plans differ from byte "
+        << std::mismatch(concurrent[i].begin(), concurrent[i].end(), sequential[i].begin(),
+                         sequential[i].end())
+                   .first -
+               concurrent[i].begin();
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 # The Python package's tests (pytest from Debian), run against build/python.
-if(NOT DUET_BUILD_PYTHON)
+# Not under the sanitizers: Debian's Python is not instrumented, and an ASan + UBSan extension
+# needs UBSan's C++ runtime (the dynamic-type checks), which clang 14 ships only as a static
+# archive for executables (docs/hardening.md, "Session 7").
+if(NOT DUET_BUILD_PYTHON OR DUET_SANITIZE)
   return()
 endif()
 set(duet_python_env
