@@ -5,22 +5,17 @@
 #                                               with 30 s of each fuzz target (build-asan/)
 #   scripts/test.sh --sanitize [CTEST_ARGS...]  the ASan + UBSan suite only
 #   scripts/test.sh --sanitize-ci               CI's sanitizer stage (.ci/run, after the Release
-#                                               suite): ASan + UBSan build of the five fuzz
-#                                               targets only (the scene, robot/URDF, problem and
-#                                               plan JSON parsers and the abstract planner) and
-#                                               the ctest label fuzz_replay (every seed corpus and
-#                                               every regression input replayed)
+#                                               suite): the five fuzz targets (scene, robot/URDF,
+#                                               problem and plan JSON parsers, the abstract
+#                                               planner) built under ASan + UBSan at -O0 as
+#                                               replayers (build-asan-replay/), and the ctest label
+#                                               fuzz_replay: every seed corpus and regression input
 #   scripts/test.sh --tsan                      the threaded tests under TSan (build-tsan/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # CI (.ci/run) runs the Release suite and then --sanitize-ci; the whole ASan + UBSan suite and
-# the fuzz runs are left to --sanitize / --all, as they do not fit CI's 20 minutes on 2 cores.
-# Measured (docs/hardening.md, "Session 6"; shared 2-core machine at load 6 to 9, nice -n 19):
-# `time nice -n 19 scripts/test.sh --sanitize-ci` on a built build-asan/: 4.7 s, 9 tests passed
-# (ctest 0.83 s). Its cold build (libraries + 5 fuzz programs, ASan + UBSan) reached 12 % in
-# 10 min under that load and was stopped. A fresh clone's whole .ci/run (9516010, this VM, ccache
-# warm for the Release build only): 16 min 48 s, of which the sanitizer stage ~4 min (its cold
-# build, then 9 replays in 1.1 s).
+# the fuzz runs are left to --sanitize / --all, as they do not fit CI's 20 minutes on 2 cores
+# (docs/hardening.md, "Session 7": the ASan + UBSan suite took 47 min here).
 mode=release
 case ${1:-} in
   --all) mode=all; shift ;;
