@@ -7,10 +7,10 @@ add_test(NAME cli.settings_docs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/settings_
   $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 # Soak: a few dozen generated scenes (6 to 15 objects), both planners; every solved plan must
 # validate (scripts/soak.sh runs 1000).
-# Under the sanitizers (several times slower) a quarter of the scenes: the same code paths in a
-# quarter of CI's time (docs/hardening.md).
+# Under the sanitizers (50 to 75 times slower) 2 of the 24 scenes: the same code paths in a
+# fraction of the time (docs/hardening.md; 6 scenes still took over 900 s under ASan + UBSan).
 if(DUET_SANITIZE)
-  set(soak_scenes 6)
+  set(soak_scenes 2)
 else()
   set(soak_scenes 24)
 endif()
@@ -24,6 +24,10 @@ set_tests_properties(cli.experiments PROPERTIES TIMEOUT 600)
 # The shipped scenes on the official UR5 cell (meshes, parts): plan, validate, resim, mutations.
 add_test(NAME cli.official COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/official_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.official PROPERTIES TIMEOUT 900)
+# Under the sanitizers (50 to 75 times slower) the end-to-end scripts plan fewer scenes.
+if(DUET_SANITIZE)
+  set_tests_properties(cli.experiments cli.official PROPERTIES ENVIRONMENT DUET_E2E_LIGHT=1)
+endif()
 set_tests_properties(cli.mutations PROPERTIES TIMEOUT 300)
 # The independent re-simulation's own kernels and whole-plan cases (scripts/resim*.py).
 add_test(NAME resim.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/resim)

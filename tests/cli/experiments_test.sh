@@ -20,7 +20,11 @@ fail() {
   failures=$((failures + 1))
 }
 
-for scene in fig1_planar experiment1 experiment2 clutter/shelf clutter/ring clutter/cubbies; do
+# DUET_E2E_LIGHT=1 (set by sanitizer builds, where planning runs 50 to 75 times slower): one
+# scene with both planners, the same code paths in a fraction of the time.
+scenes="fig1_planar experiment1 experiment2 clutter/shelf clutter/ring clutter/cubbies"
+[ "${DUET_E2E_LIGHT:-0}" = 1 ] && scenes=experiment2
+for scene in $scenes; do
   file=$src/data/scenes/$scene.yaml
   for planner in mcr rrtconnect; do
     plan=$tmp/$(basename "$scene")-$planner.json

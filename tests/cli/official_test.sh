@@ -18,12 +18,16 @@ fail() {
 #    convex hulls, the cell composed from parts): each plans with mcr (rrtconnect too for
 #    experiment1 and experiment2, for time), validates, and re-simulates clean under resim.py
 #    (its own STL reading, hulls and self-pair sampling).
-for scene in official/experiment1 official/experiment2 official/shelf official/ring official/cubbies; do
+# DUET_E2E_LIGHT=1 (set by sanitizer builds): experiment1 with mcr only (part 2 mutates its plan).
+scenes="official/experiment1 official/experiment2 official/shelf official/ring official/cubbies"
+[ "${DUET_E2E_LIGHT:-0}" = 1 ] && scenes=official/experiment1
+for scene in $scenes; do
   file=$src/data/scenes/$scene.yaml
   case $scene in
     official/experiment1 | official/experiment2) planners="mcr rrtconnect" ;;
     *) planners=mcr ;;
   esac
+  [ "${DUET_E2E_LIGHT:-0}" = 1 ] && planners=mcr
   for planner in $planners; do
     plan=$tmp/official-$(basename "$scene")-$planner.json
     "$duet" plan "$file" --planner "$planner" --json "$plan" -q 2>"$tmp/err"
