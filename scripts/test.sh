@@ -60,7 +60,7 @@ tsan() {
   export DUET_DATA_DIR=$root/data
   "$build/tests/duet_planning_tests"
   "$build/tests/duet_task_tests"
-  # Eight threads on one collision model; worlds loaded and planned on four threads at once.
+  # Eight threads on one collision model; five worlds loaded and planned on five threads at once.
   "$build/tests/duet_collision_tests" --gtest_filter='CollisionContext.*'
   "$build/tests/duet_io_tests" --gtest_filter='ConcurrentWorlds.*'
   local out

@@ -207,7 +207,10 @@ std::string urdfTreeProblem(const std::string& text) {
   doc.Parse(text.c_str());
   const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
   if (!robot) return "";
-  std::map<std::string, std::string> parent_of, joint_of;  // child link -> parent link, joint
+  struct Up {
+    std::string parent, joint;
+  };
+  std::map<std::string, Up> up_of;  // child link -> its parent link and joint
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
        j = j->NextSiblingElement("joint")) {
     const TiXmlElement* parent = j->FirstChildElement("parent");
@@ -218,25 +221,24 @@ std::string urdfTreeProblem(const std::string& text) {
     const std::string joint = inQuotes(j->Attribute("name") ? j->Attribute("name") : "");
     if (std::string(p) == c)
       return "joint " + joint + " has link " + inQuotes(c) + " as both its parent and its child";
-    const auto [at, inserted] = parent_of.emplace(c, p);
+    const auto [at, inserted] = up_of.emplace(c, Up{p, joint});
     if (!inserted)
-      return "link " + inQuotes(c) + " is the child of two joints, " + joint_of[c] + " and " +
+      return "link " + inQuotes(c) + " is the child of two joints, " + at->second.joint + " and " +
              joint;
-    joint_of[c] = joint;
   }
   // Walk up from each link, marking the walk; meeting the walk's own mark again is a cycle.
   std::map<std::string, int> walk_of;  // 0: not reached; otherwise the walk that reached it
   int walk = 0;
-  for (const auto& start : parent_of) {
+  for (const auto& start : up_of) {
     ++walk;
     for (std::string link = start.first;;) {
       int& mark = walk_of[link];
       if (mark == walk) return "the joints form a cycle through link " + inQuotes(link);
       if (mark != 0) break;  // an earlier walk went on from here and found no cycle
       mark = walk;
-      const auto up = parent_of.find(link);
-      if (up == parent_of.end()) break;
-      link = up->second;
+      const auto up = up_of.find(link);
+      if (up == up_of.end()) break;
+      link = up->second.parent;
     }
   }
   return "";

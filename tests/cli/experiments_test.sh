@@ -19,6 +19,7 @@ fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
 }
+. "$(dirname "$0")/plan_check.sh"
 
 # DUET_E2E_LIGHT=1 (set by sanitizer builds, where planning runs 50 to 75 times slower): one
 # scene with both planners, the same code paths in a fraction of the time.
@@ -27,29 +28,7 @@ scenes="fig1_planar experiment1 experiment2 clutter/shelf clutter/ring clutter/c
 for scene in $scenes; do
   file=$src/data/scenes/$scene.yaml
   for planner in mcr rrtconnect; do
-    plan=$tmp/$(basename "$scene")-$planner.json
-    "$duet" plan "$file" --planner "$planner" --json "$plan" -q 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -ne 0 ]; then
-      fail "$scene/$planner: duet plan exited $rc: $(cat "$tmp/err")"
-      continue
-    fi
-    "$duet" validate "$file" "$plan" >"$tmp/out" 2>&1
-    rc=$?
-    if [ "$rc" -eq 0 ]; then
-      echo "ok: $scene/$planner plans and validates"
-    else
-      fail "$scene/$planner: duet validate exited $rc: $(cat "$tmp/out")"
-    fi
-    # The independent re-simulation (its own URDF reading, kinematics and geometry).
-    /usr/bin/python3 "$src/scripts/resim.py" "$file" "$plan" --robot-dir "$src/data/robots" \
-      >"$tmp/resim" 2>&1
-    rc=$?
-    if [ "$rc" -eq 0 ]; then
-      echo "ok: $scene/$planner re-simulates clean: $(grep SUMMARY "$tmp/resim" | cut -c1-120)"
-    else
-      fail "$scene/$planner: resim.py exited $rc: $(tail -5 "$tmp/resim")"
-    fi
+    plan_validate_resim "$scene" "$planner" "$tmp/$(basename "$scene")-$planner.json"
   done
   # The paper's step sequence from mcr (the default planner).
   got=$("$duet" plan "$file" | awk '/^[0-9]+ /{print $1, $2, $3, $4, $5}' | sed 's/ [0-9.]*$//')

@@ -13,6 +13,7 @@ fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
 }
+. "$(dirname "$0")/plan_check.sh"
 
 # 1. The same scenes on dual_ur5_official (data/scenes/official: the official UR5 meshes as
 #    convex hulls, the cell composed from parts): each plans with mcr (rrtconnect too for
@@ -22,35 +23,13 @@ fail() {
 scenes="official/experiment1 official/experiment2 official/shelf official/ring official/cubbies"
 [ "${DUET_E2E_LIGHT:-0}" = 1 ] && scenes=official/experiment1
 for scene in $scenes; do
-  file=$src/data/scenes/$scene.yaml
   case $scene in
     official/experiment1 | official/experiment2) planners="mcr rrtconnect" ;;
     *) planners=mcr ;;
   esac
   [ "${DUET_E2E_LIGHT:-0}" = 1 ] && planners=mcr
   for planner in $planners; do
-    plan=$tmp/official-$(basename "$scene")-$planner.json
-    "$duet" plan "$file" --planner "$planner" --json "$plan" -q 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -ne 0 ]; then
-      fail "$scene/$planner: duet plan exited $rc: $(cat "$tmp/err")"
-      continue
-    fi
-    "$duet" validate "$file" "$plan" >"$tmp/out" 2>&1
-    rc=$?
-    if [ "$rc" -eq 0 ]; then
-      echo "ok: $scene/$planner plans and validates"
-    else
-      fail "$scene/$planner: duet validate exited $rc: $(cat "$tmp/out")"
-    fi
-    /usr/bin/python3 "$src/scripts/resim.py" "$file" "$plan" --robot-dir "$src/data/robots" \
-      >"$tmp/resim" 2>&1
-    rc=$?
-    if [ "$rc" -eq 0 ]; then
-      echo "ok: $scene/$planner re-simulates clean: $(grep SUMMARY "$tmp/resim" | cut -c1-120)"
-    else
-      fail "$scene/$planner: resim.py exited $rc: $(tail -5 "$tmp/resim")"
-    fi
+    plan_validate_resim "$scene" "$planner" "$tmp/official-$(basename "$scene")-$planner.json"
   done
 done
 
