@@ -8,11 +8,11 @@ set(DUET_SANITIZE "" CACHE STRING "Sanitizers to build with (address,undefined o
 option(DUET_FUZZ "Build the libFuzzer targets (needs Clang and libfuzzer-*-dev)" OFF)
 
 # Sanitized code runs 10 to 80 times slower (ASan + UBSan at -O1 with Eigen's assertions on:
-# `duet plan experiment2.yaml --planner rrtconnect` 0.35 s -> 26 s user): its gtest cases get ten
-# times the Release timeout.
-set(DUET_TEST_TIMEOUT 300)
+# `duet plan experiment2.yaml --planner rrtconnect` 0.35 s -> 26 s user): its tests get ten
+# times the Release timeout (DUET_TIMEOUT_SCALE, for the other tests' timeouts too).
+set(DUET_TIMEOUT_SCALE 1)
 if(DUET_SANITIZE)
-  set(DUET_TEST_TIMEOUT 3000)
+  set(DUET_TIMEOUT_SCALE 10)
   if(DUET_SANITIZE MATCHES "thread" AND DUET_SANITIZE MATCHES "address")
     message(FATAL_ERROR "DUET_SANITIZE: thread cannot be combined with address")
   endif()
@@ -22,7 +22,30 @@ if(DUET_SANITIZE)
   endif()
   add_compile_options(${DUET_SANITIZE_FLAGS})
   add_link_options(${DUET_SANITIZE_FLAGS})
+  # Debian's python3 is not instrumented, so a sanitized extension module needs the sanitizer
+  # runtime preloaded into the interpreter (DUET_SANITIZER_PRELOAD, used by tests/python).
+  # Clang links its runtime statically into executables and not at all into shared objects;
+  # linking every target against the shared runtime gives the module the whole of it, UBSan's
+  # C++ part included, and one runtime per process whatever loads what.
+  if(DUET_SANITIZE MATCHES "address")
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-runtime-dir
+        OUTPUT_VARIABLE duet_sanitizer_runtime_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+      add_link_options(-shared-libsan "LINKER:-rpath,${duet_sanitizer_runtime_dir}")
+      set(DUET_SANITIZER_PRELOAD
+        "${duet_sanitizer_runtime_dir}/libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so")
+    else()
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+        OUTPUT_VARIABLE DUET_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
+    endif()
+    if(NOT EXISTS "${DUET_SANITIZER_PRELOAD}")
+      message(WARNING "no ASan runtime at '${DUET_SANITIZER_PRELOAD}': Python tests left out")
+      unset(DUET_SANITIZER_PRELOAD)
+    endif()
+  endif()
 endif()
+
+math(EXPR DUET_TEST_TIMEOUT "300 * ${DUET_TIMEOUT_SCALE}")
 
 if(DUET_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

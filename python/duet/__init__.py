@@ -22,7 +22,7 @@ from ._yaml import to_yaml as _to_yaml
 __all__ = [
     "Error", "Scene", "Robot", "Plan", "Validation", "MotionPlanner",
     "load_scene", "load_robot", "plan", "validate", "generate", "scene_yaml",
-    "forward_kinematics", "data_directory",
+    "forward_kinematics", "data_directory", "planner_settings",
 ]
 
 SCENE_DICT_SOURCE = "<scene dict>"
@@ -55,16 +55,25 @@ def load_robot(name_or_path):
     return _core.load_robot(_os.fspath(name_or_path))
 
 
-def plan(scene, planner="mcr", seed=None, optimal=False, budget=None):
+def plan(scene, planner="mcr", seed=None, optimal=False, budget=None, settings=None):
     """Plans `scene` (a Scene, path or dict) as `duet plan` does; returns a duet.Plan.
 
     seed: None takes the scene's seed (as the CLI without --seed). budget: mcr's roadmap
     budget, vertices per arm it may grow to before answering "no solution" (`duet plan
-    --budget`); None takes the robot file's roadmap_budget or the default.
+    --budget`); None takes the robot file's roadmap_budget or the default. settings: a dict of
+    planner settings by name, as `duet plan`'s flags set them ({"k_neighbors": 12} is
+    `--k-neighbors 12`; planner_settings() lists them), applied last.
     """
     if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int)):
         raise Error("budget: expected a whole number in [1, 1000000], got %r" % (budget,))
-    return _core.plan(load_scene(scene), planner, seed, bool(optimal), budget)
+    return _core.plan(load_scene(scene), planner, seed, bool(optimal), budget, settings)
+
+
+def planner_settings():
+    """The planner settings plan(settings=...) and MotionPlanner(settings=...) take, as
+    `duet settings` lists them: a list of dicts with name, flag, default, min and max (None for
+    True/False settings), robot_key (a robot file may set it) and description."""
+    return _core.planner_settings()
 
 
 def validate(scene, plan):

@@ -23,12 +23,14 @@ struct PyMotionPlanner {
 };
 
 std::shared_ptr<PyMotionPlanner> makePlanner(const ScenePtr& scene, const std::string& planner,
-                                             std::optional<std::uint64_t> seed) {
+                                             std::optional<std::uint64_t> seed,
+                                             const py::object& overrides) {
   auto out = std::make_shared<PyMotionPlanner>();
   out->scene = scene;
   const World& world = *scene->world;
-  const Settings settings =
+  Settings settings =
       world.settings(PlanOptions{planning::parsePlannerKind(planner), seed, false, std::nullopt});
+  applySettings(overrides, settings.planner);
   out->planner =
       planning::makeMotionPlanner(settings.planner, *world.collision, world.known_grasps);
   return out;
@@ -174,7 +176,7 @@ void bindRobot(py::module_& m) {
 void bindMotionPlanner(py::module_& m) {
   py::class_<PyMotionPlanner, std::shared_ptr<PyMotionPlanner>>(m, "MotionPlanner")
       .def(py::init(&makePlanner), py::arg("scene"), py::arg("planner") = "mcr",
-           py::arg("seed") = py::none())
+           py::arg("seed") = py::none(), py::arg("settings") = py::none())
       .def("query", &query, py::arg("arm"), py::arg("object"),
            py::arg("gone") = std::vector<std::string>{},
            py::arg("avoid") = std::vector<std::string>{}, py::arg("action") = py::none())

@@ -33,7 +33,16 @@ struct PyPlan {
 ArmId armIndex(const pybind11::object& arm);
 /// The removable object named `name`. @throws duet::Error naming it when there is none.
 ObjectId objectIndex(const scene::Scene& scene, const std::string& name);
+/// Sets the planner settings named in `overrides` (None, or a dict of plannerSettingFields()
+/// names to values), each checked against its type and range as `duet plan`'s flags are.
+/// @throws duet::Error naming the setting.
+void applySettings(const pybind11::object& overrides, planning::PlannerSettings& settings);
 /// rows x cols array of the rows' first `cols` values.
 pybind11::array_t<double> matrix(const std::vector<JointVector>& rows, Eigen::Index cols);
+
+/// The parts of duet._core defined outside module.cpp.
+void bindRobot(pybind11::module_& m);
+void bindMotionPlanner(pybind11::module_& m);
+void bindSettings(pybind11::module_& m);
 
 }  // namespace duet::python

@@ -72,18 +72,20 @@ ScenePtr loadScene(const std::string& path_or_text, bool is_text, const std::str
 
 std::shared_ptr<PyPlan> plan(const ScenePtr& scene, const std::string& planner,
                              std::optional<std::uint64_t> seed, bool optimal,
-                             std::optional<long long> budget) {
+                             std::optional<long long> budget, const py::object& overrides) {
   DUET_THROW_UNLESS(
       !budget || (*budget >= 1 && *budget <= 1'000'000),
       "budget: expected a whole number in [1, 1000000], got " + std::to_string(budget.value_or(0)));
   std::optional<int> vertices;
   if (budget) vertices = static_cast<int>(*budget);
   const PlanOptions options{planning::parsePlannerKind(planner), seed, optimal, vertices};
+  Settings settings = scene->world->settings(options);
+  applySettings(overrides, settings.planner);
   auto out = std::make_shared<PyPlan>();
   out->scene = scene;
   py::gil_scoped_release release;
   std::lock_guard<std::mutex> lock(scene->mutex);
-  out->run = planWorld(*scene->world, options);
+  out->run = planWorld(*scene->world, settings);
   return out;
 }
 
@@ -162,8 +164,6 @@ py::dict forwardKinematics(const RobotPtr& robot, const py::object& arm_name,
 
 }  // namespace
 
-void bindRobot(py::module_& m);
-void bindMotionPlanner(py::module_& m);
 py::object yamlToPython(const std::string& text);
 
 }  // namespace duet::python
@@ -237,13 +237,15 @@ PYBIND11_MODULE(_core, m) {
       });
 
   bindMotionPlanner(m);
+  bindSettings(m);
 
   m.def("load_scene_file", [](const std::string& path) { return loadScene(path, false, ""); });
   m.def("load_scene_text", [](const std::string& text, const std::string& source) {
     return loadScene(text, true, source);
   });
   m.def("plan", &plan, py::arg("scene"), py::arg("planner") = "mcr", py::arg("seed") = py::none(),
-        py::arg("optimal") = false, py::arg("budget") = py::none());
+        py::arg("optimal") = false, py::arg("budget") = py::none(),
+        py::arg("settings") = py::none());
   m.def("validate_text", &validateText);
   m.def("generate_yaml", &generateYaml, py::arg("objects"), py::arg("seed"),
         py::arg("layout") = "dense", py::arg("robot") = "dual_ur5");

@@ -24,9 +24,9 @@ std::string planScene(const std::string& scene, planning::PlannerKind planner) {
   PlanOptions options;
   options.planner = planner;
   Settings settings = world->settings(options);
-  // rrtconnect's time cap makes a run depend on the machine's speed once reached (docs/
-  // formats.md): under the sanitizers, four threads on two cores reach it. Answers here must not.
-  settings.planner.rrt_time_limit_s = 3600.0;
+  // A wall-clock cap would make a run depend on the machine's speed once reached (docs/
+  // formats.md); sanitized threads on two cores reached session 7's 5 s default.
+  EXPECT_EQ(settings.planner.rrt_time_limit_s, 0.0);
   const PlanRun run = planWorld(*world, settings);
   io::PlanJsonOptions json;
   json.include_wall_times = false;

@@ -32,6 +32,36 @@ def test_budget_reaches_the_planner():
         assert duet.plan(path, budget=budget).to_json() == out
 
 
+def test_settings_reach_the_planner_as_the_clis_flags():
+    path = os.path.join(ROOT, "data", "scenes", "experiment2.yaml")
+    for planner, settings in (("mcr", {"k_neighbors": 6, "resolution": 0.03, "shortcut": False}),
+                              ("rrtconnect", {"rrt_range": 0.5, "rrt_stop_at_free": False})):
+        flags = []
+        for name, value in settings.items():
+            flags += ["--" + name.replace("_", "-"),
+                      str(value).lower() if isinstance(value, bool) else str(value)]
+        _, out, _ = cli("plan", path, "--planner", planner, *flags, "--json", "-", "-q")
+        _, default, _ = cli("plan", path, "--planner", planner, "--json", "-", "-q")
+        assert out != default  # else the test would not show that the settings arrive
+        assert duet.plan(path, planner=planner, settings=settings).to_json() == out
+
+
+def test_planner_settings_are_the_clis():
+    code, out, _ = cli("settings")
+    assert code == 0
+    rows = duet.planner_settings()
+    assert [r["flag"] for r in rows] == [line.split(" ")[0] for line in out.splitlines()]
+    for r, line in zip(rows, out.splitlines()):
+        flag, shown, rest = line.split(" ", 2)
+        if r["min"] is None:
+            assert shown == str(r["default"]).lower() and rest.startswith("true or false: ")
+        else:
+            assert float(shown) == r["default"]
+            low, high = rest[1:rest.index("]")].split(", ")
+            assert (float(low), float(high)) == (r["min"], r["max"])
+        assert rest.endswith(": " + r["description"])
+
+
 def test_plan_fields_agree_with_its_json(experiment1):
     plan = duet.plan(experiment1)
     data = json.loads(plan.to_json())

@@ -68,8 +68,9 @@ struct PlannerSettings {
   int rrt_strict_iterations = 1500;   ///< removable objects invalidate states
   int rrt_relaxed_iterations = 6000;  ///< only fixed geometry invalidates states
   double rrt_range = 0.0;             ///< RRT-Connect extension distance (rad); 0: OMPL default
-  /// Safety cap per RRT-Connect call (s); deterministic as long as it is not reached.
-  double rrt_time_limit_s = 5.0;
+  /// Wall-clock cap per RRT-Connect call (s); 0: none. The iteration counts above bound every
+  /// call; a cap, once reached, makes the answer depend on the machine's speed.
+  double rrt_time_limit_s = 0.0;
   bool rrt_stop_at_free = true;  ///< stop trying grasps once an action with an empty set is found
 };
 
@@ -131,8 +132,9 @@ inline const std::vector<SettingField>& plannerSettingFields() {
        "rrtconnect: iterations with only fixed geometry invalidating states"},
       {"rrt_range", &S::rrt_range, 0.0, 100.0,
        "rrtconnect: RRT-Connect's extension distance (rad); 0: OMPL's default"},
-      {"rrt_time_limit_s", &S::rrt_time_limit_s, 1e-3, 3600.0,
-       "rrtconnect: safety cap per RRT-Connect call (s); deterministic while not reached"},
+      {"rrt_time_limit_s", &S::rrt_time_limit_s, 0.0, 3600.0,
+       "rrtconnect: wall-clock cap per RRT-Connect call (s), 0: none; once reached, the answer "
+       "depends on the machine's speed"},
       {"rrt_stop_at_free", &S::rrt_stop_at_free, 0, 0,
        "rrtconnect: stop trying grasps once an action with an empty blocking set is found"},
   };
