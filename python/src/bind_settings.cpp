@@ -77,7 +77,8 @@ void applySettings(const py::object& overrides, planning::PlannerSettings& setti
   DUET_THROW_UNLESS(py::isinstance<py::dict>(overrides),
                     "settings: expected a dict of setting names to values, got " +
                         py::type::of(overrides).attr("__name__").cast<std::string>());
-  for (const auto& [key, value] : overrides.cast<py::dict>()) {
+  for (const auto& item : overrides.cast<py::dict>()) {
+    const py::handle key = item.first, value = item.second;
     DUET_THROW_UNLESS(py::isinstance<py::str>(key),
                       "settings: names are strings, got " + py::repr(key).cast<std::string>());
     const planning::SettingField& field = settingField(key.cast<std::string>());
