@@ -31,7 +31,11 @@ if(DUET_SANITIZE)
     if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
       execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-runtime-dir
         OUTPUT_VARIABLE duet_sanitizer_runtime_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
-      add_link_options(-shared-libsan "LINKER:-rpath,${duet_sanitizer_runtime_dir}")
+      # libFuzzer binaries keep the static runtime (DUET_STATIC_SANITIZER_RUNTIME): with the
+      # shared one, clang 14 puts libstdc++ before it and ASan refuses to start.
+      add_link_options(
+        "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:DUET_STATIC_SANITIZER_RUNTIME>>>:-shared-libsan>"
+        "LINKER:-rpath,${duet_sanitizer_runtime_dir}")
       set(DUET_SANITIZER_PRELOAD
         "${duet_sanitizer_runtime_dir}/libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so")
     else()

@@ -8,9 +8,12 @@ endif()
 set(duet_python_env
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "DUET_BIN=$<TARGET_FILE:duet_cli>"
   "DUET_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# Sanitized planning runs 50 to 70 times slower (python.api: 12 s Release, 831 s ASan + UBSan):
+# there the tests that plan many scenes plan fewer (DUET_E2E_LIGHT, as tests/cli).
 if(DUET_SANITIZER_PRELOAD)
   list(APPEND duet_python_env "LD_PRELOAD=${DUET_SANITIZER_PRELOAD}"
-    "ASAN_OPTIONS=halt_on_error=1:detect_leaks=0:abort_on_error=1")
+    "ASAN_OPTIONS=halt_on_error=1:detect_leaks=0:abort_on_error=1" "DUET_E2E_LIGHT=1")
+  set(duet_example_args_benchmark_loop --scenes 2)
 endif()
 math(EXPR duet_python_timeout "600 * ${DUET_TIMEOUT_SCALE}")
 foreach(name api errors trajectory threads schema)
@@ -29,7 +32,7 @@ math(EXPR duet_example_timeout "300 * ${DUET_TIMEOUT_SCALE}")
 foreach(example plan_scene plot_trajectories benchmark_loop)
   add_test(NAME python.example.${example}
     COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
-      --out ${CMAKE_CURRENT_BINARY_DIR}/example_${example})
+      --out ${CMAKE_CURRENT_BINARY_DIR}/example_${example} ${duet_example_args_${example}})
   set_tests_properties(python.example.${example} PROPERTIES TIMEOUT ${duet_example_timeout}
     ENVIRONMENT "${duet_python_env};MPLBACKEND=Agg")
 endforeach()

@@ -10,6 +10,8 @@ if "PYTHONPATH" not in os.environ:  # run by hand: the default build tree
     sys.path.insert(0, os.path.join(BUILD, "python"))
     os.environ["PYTHONPATH"] = os.path.join(BUILD, "python")
 DUET = os.environ.get("DUET_BIN") or os.path.join(BUILD, "bin", "duet")
+# Set in sanitizer trees (tests/python/CMakeLists.txt): the tests that plan many scenes plan fewer.
+LIGHT = os.environ.get("DUET_E2E_LIGHT") == "1"
 SCENES = sorted(os.path.join(ROOT, "data", "scenes", f)
                 for f in os.listdir(os.path.join(ROOT, "data", "scenes")) if f.endswith(".yaml"))
 

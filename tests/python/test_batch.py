@@ -6,14 +6,17 @@ import signal
 
 import pytest
 
-from conftest import cli
+from conftest import LIGHT, cli
 
 pytest.importorskip("distributed")
 from dask.distributed import Client, LocalCluster  # noqa: E402
 
 from duet import batch  # noqa: E402
 
-SPECS = batch.generated_specs(50, first_seed=1, min_objects=6, max_objects=9)
+# Ten in sanitizer trees: s9 is the first no_solution.
+N = 10 if LIGHT else 50
+SPECS = batch.generated_specs(N, first_seed=1, min_objects=6, max_objects=9)
+INTERRUPT_AT = min(12, N // 2)
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +31,7 @@ def client():
 
 @pytest.fixture(scope="module")
 def cli_outcomes(tmp_path_factory):
-    """What 50 `duet generate` + `duet plan` processes answer."""
+    """What N `duet generate` + `duet plan` processes answer."""
     d = tmp_path_factory.mktemp("cli")
     out = {}
     for s in SPECS:
@@ -48,20 +51,20 @@ def outcome(row):
     return (row["status"], row["removals"], row["steps"], makespan)
 
 
-def test_fifty_scenes_equal_fifty_processes(client, cli_outcomes, tmp_path):
+def test_the_batch_equals_one_process_per_scene(client, cli_outcomes, tmp_path):
     out = tmp_path / "results.jsonl"
     r = batch.run_batch(SPECS, str(out), client=client)
-    assert r["planned"] == 50 and r["failed"] == 0
+    assert r["planned"] == N and r["failed"] == 0
     rows = r["rows"]
     assert [row["key"] for row in rows] == [s["key"] for s in SPECS]
     assert {row["key"]: outcome(row) for row in rows} == cli_outcomes
     assert all(row["validation"] == "valid" for row in rows if row["status"] == "solved")
     assert any(row["status"] == "solved" for row in rows)
     assert any(row["status"] == "no_solution" for row in rows)
-    assert len(out.read_text().splitlines()) == 50
+    assert len(out.read_text().splitlines()) == N
     csv_path = tmp_path / "results.csv"
     batch.write_csv(rows, str(csv_path))
-    assert len(csv_path.read_text().splitlines()) == 51
+    assert len(csv_path.read_text().splitlines()) == N + 1
 
 
 def test_a_killed_worker_loses_no_scene(client, cli_outcomes, tmp_path):
@@ -87,17 +90,17 @@ def test_interrupted_run_resumes_without_redoing(client, cli_outcomes, tmp_path)
     out = tmp_path / "results.jsonl"
 
     def interrupt(done, total, row, c):
-        if done == 12:
+        if done == INTERRUPT_AT:
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
         batch.run_batch(SPECS, str(out), client=client, progress=interrupt)
     first = batch.read_rows(str(out))
-    assert len(first) == 12
+    assert len(first) == INTERRUPT_AT
     with open(out, "a") as f:
         f.write('{"key": "torn')  # a row cut off by the interruption
     r = batch.run_batch(SPECS, str(out), client=client)
-    assert r["skipped"] == 12 and r["planned"] == 38
+    assert r["skipped"] == INTERRUPT_AT and r["planned"] == N - INTERRUPT_AT
     assert {row["key"]: outcome(row) for row in r["rows"]} == cli_outcomes
     for key, row in first.items():  # the earlier rows were kept, not redone
         assert batch.read_rows(str(out))[key] == row

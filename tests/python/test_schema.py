@@ -8,13 +8,14 @@ import os
 import jsonschema
 import pytest
 
-from conftest import ROOT, cli
+from conftest import LIGHT, ROOT, cli
 
 SCHEMA = json.load(open(os.path.join(ROOT, "docs", "plan.schema.json")))
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
+# Sanitizer trees (LIGHT) leave out the clutter scenes, whose plans take minutes there.
+CLUTTER = [] if LIGHT else glob.glob(os.path.join(ROOT, "data", "scenes", "clutter", "*.yaml"))
 INPUTS = sorted(glob.glob(os.path.join(ROOT, "data", "scenes", "*.yaml")) +
-                glob.glob(os.path.join(ROOT, "data", "scenes", "test", "*.yaml")) +
-                glob.glob(os.path.join(ROOT, "data", "scenes", "clutter", "*.yaml")) +
+                glob.glob(os.path.join(ROOT, "data", "scenes", "test", "*.yaml")) + CLUTTER +
                 glob.glob(os.path.join(ROOT, "data", "problems", "*.yaml")))
 
 
