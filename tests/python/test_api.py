@@ -182,3 +182,12 @@ def test_motion_planner_answers_the_task_graphs_queries(experiment1):
     assert free["status"] == "found" and free["blocking_set"] == []
     with pytest.raises(duet.Error, match="object 'O99'"):
         mp.query("R1", "O99")
+
+
+def test_motion_planner_settings_reach_its_planner(experiment1):
+    # RRT-Connect with no iterations finds no path to any grasp; with its defaults it does.
+    default = duet.MotionPlanner(experiment1, planner="rrtconnect")
+    none = duet.MotionPlanner(experiment1, planner="rrtconnect",
+                              settings={"rrt_strict_iterations": 0, "rrt_relaxed_iterations": 0})
+    assert default.query("R1", "O1", gone=["O2"])["status"] == "found"
+    assert none.query("R1", "O1", gone=["O2"])["status"] != "found"
