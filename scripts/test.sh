@@ -56,7 +56,7 @@ sanitize_ci() {
 tsan() {
   local build=${DUET_TSAN_BUILD_DIR:-$root/build-tsan}
   "$root/scripts/build.sh" --tsan
-  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan_suppressions.txt
   export DUET_DATA_DIR=$root/data
   "$build/tests/duet_planning_tests"
   "$build/tests/duet_task_tests"
