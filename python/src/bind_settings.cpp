@@ -54,11 +54,11 @@ T settingOf(const planning::SettingField& field, const py::handle& value) {
 
 py::list settingsTable() {
   py::list out;
+  const planning::PlannerSettings defaults;
   for (const planning::SettingField& field : planning::plannerSettingFields()) {
     py::dict row;
     row["name"] = std::string(field.name);
     row["flag"] = planning::settingFlag(field);
-    const planning::PlannerSettings defaults;
     std::visit([&](auto member) { row["default"] = defaults.*member; }, field.member);
     const bool is_bool = std::holds_alternative<bool planning::PlannerSettings::*>(field.member);
     row["min"] = is_bool ? py::object(py::none()) : py::object(py::float_(field.min));
