@@ -52,7 +52,7 @@ def test_planner_settings_are_the_clis():
     rows = duet.planner_settings()
     assert [r["flag"] for r in rows] == [line.split(" ")[0] for line in out.splitlines()]
     for r, line in zip(rows, out.splitlines()):
-        flag, shown, rest = line.split(" ", 2)
+        _, shown, rest = line.split(" ", 2)
         if r["min"] is None:
             assert shown == str(r["default"]).lower() and rest.startswith("true or false: ")
         else:
