@@ -29,6 +29,7 @@ struct BenchOptions {
   std::uint64_t generator_seed = 1;
   std::string layout = "dense";        ///< of generated scenes: io::parseLayout
   std::string objective = "removals";  ///< parseObjective
+  std::optional<std::string> dispose;  ///< scene::parseDispose; none: each scene's
   bool csv = false, json = false;
   std::string output = "-";
 };
@@ -123,10 +124,12 @@ int runBench(const BenchOptions& options) {
       for (const auto& planner : options.planners) {
         for (int seed = 1; seed <= options.seeds; ++seed) {
           const auto world = loadWorld(scene);
-          const PlanRun run =
-              planWorld(*world, PlanOptions{planning::parsePlannerKind(planner),
-                                            static_cast<std::uint64_t>(seed), false, std::nullopt,
-                                            parseObjective(options.objective)});
+          const PlanRun run = planWorld(
+              *world,
+              PlanOptions{planning::parsePlannerKind(planner), static_cast<std::uint64_t>(seed),
+                          false, std::nullopt, parseObjective(options.objective),
+                          options.dispose ? std::optional(scene::parseDispose(*options.dispose))
+                                          : std::nullopt});
           Sample s;
           s.solved = run.plan.status == task::PlanStatus::Solved;
           s.removals = run.plan.removals();
@@ -248,6 +251,8 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"dense", "sparse"}));
   cmd->add_option("--objective", options->objective, "what plans are chosen for (see plan)")
       ->check(CLI::IsMember({"removals", "makespan"}));
+  cmd->add_option("--dispose", options->dispose, "what removals do with objects (see plan)")
+      ->check(CLI::IsMember({"drop", "relocate", "relocate,drop"}));
   auto* csv = cmd->add_flag("--csv", options->csv, "CSV output");
   cmd->add_flag("--json", options->json, "JSON output")->excludes(csv);
   cmd->add_option("-o,--output", options->output, "where to write (- for stdout)");

@@ -27,6 +27,7 @@ struct PlanCommandOptions {
   std::optional<std::uint64_t> seed;
   bool optimal = false;
   std::string objective = "removals";
+  std::optional<std::string> dispose;
   PlannerSettingFlags planner_settings;
   OutputOptions output;
   std::string html_out;
@@ -64,11 +65,13 @@ int runPlan(const PlanCommandOptions& options) {
   const auto world = loadWorld(options.file, options.xacro_args);
   for (const std::string& warning : world->robot.warnings)
     std::cerr << "duet: warning: " << warning << "\n";
-  Settings settings = world->settings(PlanOptions{planning::parsePlannerKind(options.planner),
-                                                  options.seed,
-                                                  options.optimal,
-                                                  {},
-                                                  parseObjective(options.objective)});
+  Settings settings = world->settings(PlanOptions{
+      planning::parsePlannerKind(options.planner),
+      options.seed,
+      options.optimal,
+      {},
+      parseObjective(options.objective),
+      options.dispose ? std::optional(scene::parseDispose(*options.dispose)) : std::nullopt});
   options.planner_settings.apply(settings.planner);
   const PlanRun run = planWorld(*world, settings);
   PlanReport report{run.plan, run.timed ? &*run.timed : nullptr, world->objectNames(),
@@ -97,6 +100,11 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
                   "steps' lockstep where that ends sooner (each arm runs its own actions)")
       ->check(CLI::IsMember({"removals", "makespan"}))
       ->default_val("removals");
+  cmd->add_option("--dispose", options->dispose,
+                  "drop: removed objects leave the table at the arm's drop; relocate: each is set "
+                  "down on the table (scene key place_regions); relocate,drop: drop those without "
+                  "a place (default: the scene's dispose, else drop)")
+      ->check(CLI::IsMember({"drop", "relocate", "relocate,drop"}));
   options->planner_settings.add(*cmd);
   addXacroArgOption(*cmd, options->xacro_args);
   cmd->add_option("--json", options->output.json_out, "write the plan JSON (- for stdout)");

@@ -90,7 +90,7 @@ ObjectSet pathHits(collision::CollisionWorld& world, const task::Action& action)
   lifting.lifting = true;
   for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
     const collision::Attachment* held =
-        path.carriedOn(k) ? (k == path.grasp_index ? &lifting : &carried) : nullptr;
+        path.carriedOn(k) ? (path.touchesSupport(k) ? &lifting : &carried) : nullptr;
     hits |=
         world.certifyMotion({path.arm, path.waypoints[k], path.waypoints[k + 1], held, false, own})
             .hits;

@@ -71,6 +71,7 @@ class Writer {
     out["grasp"] = pose(path.tcp_T_object.inverse());
     if (path.release_index < path.waypoints.size())
       out["tcp_at_release"] = pose(robot::tcpPose(arm, path.waypoints[path.release_index]));
+    if (path.place_pose) out["place_pose"] = pose(*path.place_pose);
   }
 
   json trajectory(const execution::TimedTrajectory& traj, ArmId arm) const {
@@ -220,6 +221,11 @@ nlohmann::json planToJson(const task::Plan& plan, const execution::TimedPlan* ti
     stats[armName(a)] = std::move(arm);
   }
   stats["removals"] = removals;
+  int relocations = 0;
+  for (const auto& step : plan.steps)
+    for (const auto& a : step.actions)
+      if (a && a->path && a->path->place_pose) ++relocations;
+  if (relocations > 0) stats["relocations"] = relocations;
   stats["steps"] = solved ? plan.steps.size() : 0;
   stats["search"] = plan.search;
   stats["expansions"] = plan.expansions;

@@ -110,8 +110,9 @@ class Parser : public detail::YamlReader {
   }
 
   scene::Scene scene(const Value& top) const {
-    static const std::vector<std::string> keys = {"name",  "robot",   "seed",  "objects",
-                                                  "fixed", "targets", "assign"};
+    static const std::vector<std::string> keys = {"name",    "robot",   "seed",
+                                                  "objects", "fixed",   "targets",
+                                                  "assign",  "dispose", "place_regions"};
     const auto f = fields(top, keys, "a scene");
     scene::Scene s;
     s.source = source();
@@ -203,7 +204,39 @@ class Parser : public detail::YamlReader {
         s.assign[target] = arm;
       }
     }
+    if (const Value* dispose = optional(f, "dispose"); dispose && !dispose->node.IsNull()) {
+      const std::string what = "drop, relocate or relocate,drop";
+      const std::string text = string(*dispose, what);
+      try {
+        s.dispose = scene::parseDispose(text);
+      } catch (const Error&) {
+        fail(*dispose, what);
+      }
+    }
+    if (const Value* regions = optional(f, "place_regions"); regions && !regions->node.IsNull())
+      for (const Value& item :
+           list(*regions, "a list of rectangles {x: [min, max], y: [min, max]}"))
+        s.place_regions.push_back(placeRegion(item));
     return s;
+  }
+
+  /// {x: [min, max], y: [min, max]} on the table top, min < max.
+  scene::PlaceRegion placeRegion(const Value& v) const {
+    const auto f = fields(v, {"x", "y"}, "a rectangle {x: [min, max], y: [min, max]}");
+    auto range = [&](const char* key) {
+      const Value& r = required(f, v, key, "a range [min, max] (m)");
+      if (!r.node.IsSequence() || r.node.size() != 2) fail(r, "a range [min, max] (m)");
+      std::array<double, 2> out{};
+      for (std::size_t i = 0; i < 2; ++i) {
+        const YAML::Node item = r.node[i];
+        out[i] = number({item, item.Mark().line >= 0 ? lineOf(item.Mark()) : r.line,
+                         r.path + "[" + std::to_string(i) + "]"});
+      }
+      if (!(out[0] < out[1])) fail(r, "a range [min, max] with min < max (m)");
+      return out;
+    };
+    const auto x = range("x"), y = range("y");
+    return {x[0], x[1], y[0], y[1], v.line};
   }
 };
 
@@ -435,6 +468,16 @@ void checkSceneGeometry(const scene::Scene& scene, const robot::RobotModel& robo
                   "; name the cell's table link with table_link");
   }
 
+  for (std::size_t i = 0; i < scene.place_regions.size(); ++i) {
+    const scene::PlaceRegion& r = scene.place_regions[i];
+    if (r.x_max <= t.x_min || r.x_min >= t.x_max || r.y_max <= t.y_min || r.y_min >= t.y_max)
+      throw Error(source + ":" + std::to_string(std::max(r.line, 1)) + ": place_regions[" +
+                  std::to_string(i) + "]: expected a rectangle on the table (x [" + fmt(t.x_min) +
+                  ", " + fmt(t.x_max) + "], y [" + fmt(t.y_min) + ", " + fmt(t.y_max) +
+                  "]), got x [" + fmt(r.x_min) + ", " + fmt(r.x_max) + "], y [" + fmt(r.y_min) +
+                  ", " + fmt(r.y_max) + "]");
+  }
+
   // The table: over its extent, not into its top.
   for (const Placed& p : placed) {
     const Eigen::Vector3d c = p.object->pose.translation();
@@ -522,6 +565,14 @@ std::string writeScene(const scene::Scene& scene) {
       first = false;
     }
     out += "}\n";
+  }
+  if (scene.dispose != scene::Dispose::Drop)
+    out += "dispose: " + scalar(scene::disposeName(scene.dispose)) + "\n";
+  if (!scene.place_regions.empty()) {
+    out += "place_regions:\n";
+    for (const auto& r : scene.place_regions)
+      out += "  - {x: [" + number(r.x_min) + ", " + number(r.x_max) + "], y: [" + number(r.y_min) +
+             ", " + number(r.y_max) + "]}\n";
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <tuple>
@@ -32,6 +33,7 @@ Settings World::settings(const PlanOptions& options) const {
   s.planner.seed = options.seed.value_or(scene.seed);
   s.task.optimal = options.optimal;
   s.objective = options.objective;
+  s.dispose = options.dispose.value_or(scene.dispose);
   return s;
 }
 
@@ -227,6 +229,18 @@ PlanRun planWorld(World& world, const Settings& settings) {
   if (!world.unreachable_targets.empty() && run.plan.status == task::PlanStatus::NoSolution) {
     run.plan.reason = world.unreachable_targets.begin()->second + " (proven)";
     run.plan.proven = true;
+  }
+  if (run.plan.status == task::PlanStatus::Solved && settings.dispose != scene::Dispose::Drop) {
+    const auto placed = placement::relocatePlan(*world.collision, run.plan, settings.dispose,
+                                                settings.planner.grasp, settings.placement);
+    if (!placed.solved) {
+      run.plan.status = task::PlanStatus::NoSolution;
+      run.plan.steps.clear();
+      run.plan.proven = false;
+      run.plan.reason = placed.reason + " (not proven: place poses are searched on a " +
+                        std::to_string(std::lround(settings.placement.grid_step * 1000.0)) +
+                        " mm grid, for the task plan found with the objects dropped)";
+    }
   }
   if (run.plan.status == task::PlanStatus::Solved) {
     run.timed = execution::timePlan(*world.collision, run.plan, settings.execution);

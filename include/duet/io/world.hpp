@@ -11,6 +11,7 @@
 #include "duet/execution/time_parameterization.hpp"
 #include "duet/execution/timed_plan.hpp"
 #include "duet/io/robot_io.hpp"
+#include "duet/placement/relocation.hpp"
 #include "duet/planning/planner_settings.hpp"
 #include "duet/planning/planning_world.hpp"
 #include "duet/robot/robot_model.hpp"
@@ -39,15 +40,18 @@ struct PlanOptions {
   bool optimal = false;
   std::optional<int> budget;  ///< mcr's roadmap budget (vertices per arm); overrides the robot's
   Objective objective = Objective::Removals;
+  std::optional<scene::Dispose> dispose;  ///< overrides the scene's `dispose`
 };
 
 /// Every setting of one run, merged once: the defaults, then the robot file's values
-/// (`roadmap_size`, `roadmap_budget`), then PlanOptions.
+/// (`roadmap_size`, `roadmap_budget`), then the scene's `dispose`, then PlanOptions.
 struct Settings {
   planning::PlannerSettings planner;
   task::TaskSettings task;
   execution::ExecutionSettings execution;
   Objective objective = Objective::Removals;
+  scene::Dispose dispose = scene::Dispose::Drop;  ///< the scene's, or PlanOptions'
+  placement::PlacementSettings placement;
 };
 
 /// A geometric scene ready to plan: the scene, its robot, their checked geometry, the targets'
