@@ -28,7 +28,7 @@ duet_module(grasp     DEPS duet_collision)
 duet_module(planning  DEPS duet_grasp Threads::Threads ${CMAKE_DL_LIBS})
 duet_module(task      DEPS duet_core)
 duet_module(execution DEPS duet_collision)
-duet_module(placement DEPS duet_task duet_grasp)
+duet_module(placement DEPS duet_task duet_planning)
 duet_module(validate  DEPS duet_robot duet_scene fcl nlohmann_json::nlohmann_json)
 duet_module(io        DEPS duet_task duet_planning duet_execution duet_placement duet_validate
                            yaml-cpp nlohmann_json::nlohmann_json duet_urdfdom

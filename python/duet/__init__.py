@@ -62,7 +62,7 @@ def load_robot(name_or_path):
 
 
 def plan(scene, planner="mcr", seed=None, optimal=False, budget=None, settings=None,
-         objective="removals"):
+         objective="removals", dispose=None):
     """Plans `scene` (a Scene, path or dict) as `duet plan` does; returns a duet.Plan.
 
     seed: None takes the scene's seed (as the CLI without --seed). budget: mcr's roadmap
@@ -71,12 +71,15 @@ def plan(scene, planner="mcr", seed=None, optimal=False, budget=None, settings=N
     planner settings by name, as `duet plan`'s flags set them ({"k_neighbors": 12} is
     `--k-neighbors 12`; planner_settings() lists them), applied last. objective: "removals"
     (the paper's plan, step by step) or "makespan" (the same plan without the steps' lockstep
-    where that ends sooner), as `duet plan --objective`.
+    where that ends sooner), as `duet plan --objective`. dispose: None takes the scene's
+    `dispose` (default "drop": removed objects leave the table at the arm's drop); "relocate"
+    sets each one down on the table (the scene's place_regions), "relocate,drop" drops those
+    without a place, as `duet plan --dispose`.
     """
     if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int)):
         raise Error("budget: expected a whole number in [1, 1000000], got %r" % (budget,))
     return _core.plan(load_scene(scene), planner, seed, bool(optimal), budget, settings,
-                      str(objective))
+                      str(objective), None if dispose is None else str(dispose))
 
 
 def planner_settings():

@@ -73,14 +73,16 @@ ScenePtr loadScene(const std::string& path_or_text, bool is_text, const std::str
 std::shared_ptr<PyPlan> plan(const ScenePtr& scene, const std::string& planner,
                              std::optional<std::uint64_t> seed, bool optimal,
                              std::optional<long long> budget, const py::object& overrides,
-                             const std::string& objective) {
+                             const std::string& objective,
+                             const std::optional<std::string>& dispose) {
   DUET_THROW_UNLESS(
       !budget || (*budget >= 1 && *budget <= 1'000'000),
       "budget: expected a whole number in [1, 1000000], got " + std::to_string(budget.value_or(0)));
   std::optional<int> vertices;
   if (budget) vertices = static_cast<int>(*budget);
-  const PlanOptions options{planning::parsePlannerKind(planner), seed, optimal, vertices,
-                            parseObjective(objective)};
+  const PlanOptions options{
+      planning::parsePlannerKind(planner), seed, optimal, vertices, parseObjective(objective),
+      dispose ? std::optional(scene::parseDispose(*dispose)) : std::nullopt};
   Settings settings = scene->world->settings(options);
   applySettings(overrides, settings.planner);
   auto out = std::make_shared<PyPlan>();
@@ -247,7 +249,8 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("plan", &plan, py::arg("scene"), py::arg("planner") = "mcr", py::arg("seed") = py::none(),
         py::arg("optimal") = false, py::arg("budget") = py::none(),
-        py::arg("settings") = py::none(), py::arg("objective") = "removals");
+        py::arg("settings") = py::none(), py::arg("objective") = "removals",
+        py::arg("dispose") = py::none());
   m.def("validate_text", &validateText);
   m.def("generate_yaml", &generateYaml, py::arg("objects"), py::arg("seed"),
         py::arg("layout") = "dense", py::arg("robot") = "dual_ur5");

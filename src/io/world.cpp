@@ -232,7 +232,7 @@ PlanRun planWorld(World& world, const Settings& settings) {
   }
   if (run.plan.status == task::PlanStatus::Solved && settings.dispose != scene::Dispose::Drop) {
     const auto placed = placement::relocatePlan(*world.collision, run.plan, settings.dispose,
-                                                settings.planner.grasp, settings.placement);
+                                                settings.planner, settings.placement);
     if (!placed.solved) {
       run.plan.status = task::PlanStatus::NoSolution;
       run.plan.steps.clear();

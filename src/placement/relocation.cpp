@@ -10,6 +10,7 @@
 
 #include "duet/collision/collision_context.hpp"
 #include "duet/core/error.hpp"
+#include "duet/planning/connect.hpp"
 #include "duet/robot/kinematics.hpp"
 #include "place_geometry.hpp"
 
@@ -35,6 +36,7 @@ struct Removal {
 struct PlacingWorld {
   scene::Scene scene;
   std::unique_ptr<collision::CollisionWorld> collision;
+  std::unique_ptr<planning::PlanningWorld> planning;  ///< over `collision`, for free motions
   ObjectSet standing;  ///< what the arm must not touch (ghosts aside)
   ObjectSet ghosts;
   ObjectId first_ghost = 0;
@@ -50,11 +52,12 @@ struct Candidate {
 class Relocator {
  public:
   Relocator(const collision::CollisionWorld& world, task::Plan& plan, scene::Dispose dispose,
-            const grasp::GraspSettings& grasp, const PlacementSettings& settings)
+            const planning::PlannerSettings& planner, const PlacementSettings& settings)
       : world_(world),
         context_(world.model()),
         dispose_(dispose),
-        grasp_(grasp),
+        planner_(planner),
+        grasp_(planner.grasp),
         settings_(settings) {
     const auto& scene = world.scene();
     current_ = scene.objects;
@@ -149,6 +152,7 @@ class Relocator {
     }
     w.collision =
         std::make_unique<collision::CollisionWorld>(world_.robot(), w.scene, world_.settings());
+    w.planning = planning::makePlanningWorld(*w.collision, grasp_);
     return w;
   }
 
@@ -205,7 +209,16 @@ class Relocator {
       r.erase(std::unique(r.begin(), r.end(), same), r.end());
       if (freePath(w, a, r, held, standing)) return r;
     }
-    return std::nullopt;
+    if (connects_ >= settings_.max_connects) return std::nullopt;
+    planning::ConnectQuery q{a,
+                             from,
+                             to,
+                             std::nullopt,
+                             standing,
+                             planner_.seed * 7919 + static_cast<std::uint64_t>(++connects_),
+                             settings_.connect_iterations};
+    if (held) q.attached = *held;
+    return planning::connect(*w.planning, planner_, q);
   }
 
   /// Candidate spots of `batch` in order, with an IK solution each.
@@ -317,6 +330,7 @@ class Relocator {
     std::size_t next_spot = 0;
     int tried = 0, blocking = 0;
     fails_ = {};
+    connects_ = 0;
     for (int b = 0; b < settings_.max_batches && next_spot < spots_.size(); ++b) {
       std::vector<Candidate> batch = candidates(index, next_spot);
       if (batch.empty()) break;
@@ -392,14 +406,20 @@ class Relocator {
     if (w.collision->checkState({a, c.place, &lowering}).fixed_collision) return fail(kPlace);
     const auto pre = raised(a, c.place, lift_height());
     if (!pre) return fail(kDescent);
-    const Pose back =
-        robot::tcpPose(arm(a), c.place) * Eigen::Translation3d(-grasp_.pregrasp_distance, 0.0, 0.0);
-    const auto retreat = robot::inverseKinematicsFrom(arm(a), back, c.place);
-    if (!retreat) return fail(kRetreat);
+    if (!free(w, a, *pre, c.place, &lowering, w.standing)) return fail(kDescent);
     ObjectSet after = w.standing;  // from the release on, the object stands at the ghost
     after.set(static_cast<std::size_t>(c.ghost));
-    if (!free(w, a, *pre, c.place, &lowering, w.standing)) return fail(kDescent);
-    if (!free(w, a, c.place, *retreat, nullptr, after)) return fail(kRetreat);
+    // The open hand backs off along the approach, or else rises.
+    const Pose at = robot::tcpPose(arm(a), c.place);
+    std::optional<JointVector> retreat;
+    for (const Pose& away : {Pose(at * Eigen::Translation3d(-grasp_.pregrasp_distance, 0.0, 0.0)),
+                             Pose(Eigen::Translation3d(0.0, 0.0, lift_height()) * at)})
+      if (auto q = robot::inverseKinematicsFrom(arm(a), away, c.place);
+          q && free(w, a, c.place, *q, nullptr, after)) {
+        retreat = std::move(q);
+        break;
+      }
+    if (!retreat) return fail(kRetreat);
     const std::vector<JointVector> carry_along(path.waypoints.begin() + path.grasp_index + 1,
                                                path.waypoints.begin() + path.release_index + 1);
     const auto carry = route(w, a, lift, *pre, carry_along, true, &carried, w.standing);
@@ -441,8 +461,10 @@ class Relocator {
   const collision::CollisionWorld& world_;
   collision::CollisionContext context_;  ///< for world_'s queries
   scene::Dispose dispose_;
+  planning::PlannerSettings planner_;
   grasp::GraspSettings grasp_;
   PlacementSettings settings_;
+  mutable int connects_ = 0;  ///< RRT-Connect calls for the removal being placed
   std::vector<Removal> removals_;
   std::vector<scene::Object> current_;  ///< every object where it stands after the last step
   ObjectSet placed_;                    ///< objects set down on the table so far
@@ -456,13 +478,13 @@ class Relocator {
 }  // namespace
 
 RelocationOutcome relocatePlan(const collision::CollisionWorld& world, task::Plan& plan,
-                               scene::Dispose dispose, const grasp::GraspSettings& grasp,
+                               scene::Dispose dispose, const planning::PlannerSettings& planner,
                                const PlacementSettings& settings) {
   if (dispose == scene::Dispose::Drop || plan.status != task::PlanStatus::Solved) return {};
   DUET_THROW_UNLESS(settings.grid_step > 0.0 && settings.batch > 0 && settings.max_batches > 0 &&
                         settings.yaw_tries > 0,
                     "relocatePlan: expected positive grid step, batch, batches and yaw tries");
-  return Relocator(world, plan, dispose, grasp, settings).run();
+  return Relocator(world, plan, dispose, planner, settings).run();
 }
 
 }  // namespace duet::placement

@@ -9,6 +9,7 @@
 
 #include "duet/core/error.hpp"
 #include "duet/core/module_loader.hpp"
+#include "duet/planning/connect.hpp"
 #include "duet/planning/mcr_planner.hpp"
 
 namespace duet::planning {
@@ -66,7 +67,34 @@ MakeRrtConnect rrtConnectFactory() {
   return factory;
 }
 
+using Connect = bool (*)(PlanningWorld&, const PlannerSettings&, const ConnectQuery&,
+                         std::vector<JointVector>&);
+
+Connect connectFunction() {
+  static std::once_flag once;
+  static Connect function = nullptr;
+  static std::string error;
+  std::call_once(once, [] {
+    const std::string name = "libduet_rrtconnect.so";
+    std::string tried;
+    function = reinterpret_cast<Connect>(loadModuleSymbol(name, "duet_rrtconnect_connect", tried));
+    if (!function)
+      error = "free motions (RRT-Connect): cannot load " + name + " (tried " + tried +
+              "; set DUET_PLUGIN_DIR to its directory)";
+  });
+  DUET_THROW_UNLESS(function, error);
+  return function;
+}
+
 }  // namespace
+
+std::optional<std::vector<JointVector>> connect(PlanningWorld& world,
+                                                const PlannerSettings& settings,
+                                                const ConnectQuery& query) {
+  std::vector<JointVector> out;
+  if (!connectFunction()(world, settings, query, out)) return std::nullopt;
+  return out;
+}
 
 std::unique_ptr<MotionPlanner> makeMotionPlanner(const PlannerSettings& settings,
                                                  std::unique_ptr<PlanningWorld> world) {

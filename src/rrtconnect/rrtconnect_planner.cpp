@@ -158,6 +158,67 @@ struct Segment {
   }
 };
 
+/// One RRT-Connect call from a to b; nullopt when it finds nothing within the budget.
+std::optional<std::vector<JointVector>> rrtPath(const PlannerSettings& settings,
+                                                PlanningWorld& world, ArmId arm,
+                                                const JointVector& a, const JointVector& b,
+                                                const Validity& v, int iterations,
+                                                std::uint64_t seed, MotionStats& stats) {
+  // An invalid start or goal would make RRT-Connect wait for a valid goal sample (OMPL sleeps
+  // between attempts): answer at once.
+  if (!v.ok(world.checkState({arm, a, v.attached})) ||
+      !v.ok(world.checkState({arm, b, v.attached})))
+    return std::nullopt;
+  const int dof = world.dof(arm);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
+  // The joint limits, intersected with home +- sample_half_range (as the mcr roadmap), widened
+  // to hold the start and goal.
+  const JointVector lo = world.lowerLimits(arm), hi = world.upperLimits(arm),
+                    home = world.home(arm);
+  for (int j = 0; j < dof; ++j) {
+    const double l = std::min({std::max(lo[j], home[j] - settings.sample_half_range), a[j], b[j]});
+    const double h = std::max({std::min(hi[j], home[j] + settings.sample_half_range), a[j], b[j]});
+    bounds.setLow(static_cast<unsigned>(j), l);
+    bounds.setHigh(static_cast<unsigned>(j), h);
+  }
+  space->setBounds(bounds);
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<StateChecker>(si, v));
+  si->setMotionValidator(std::make_shared<MotionChecker>(si, v));
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  for (int j = 0; j < dof; ++j) {
+    start[static_cast<unsigned>(j)] = a[j];
+    goal[static_cast<unsigned>(j)] = b[j];
+  }
+  pdef->setStartAndGoalStates(start, goal);
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  if (settings.rrt_range > 0.0) planner->setRange(settings.rrt_range);
+  planner->setProblemDefinition(pdef);
+  int count = 0;
+  const auto t0 = Clock::now();
+  const double limit = settings.rrt_time_limit_s;
+  const ob::PlannerTerminationCondition ptc([&] {
+    return ++count > iterations ||
+           (limit > 0.0 && std::chrono::duration<double>(Clock::now() - t0).count() > limit);
+  });
+  ++stats.paths_computed;
+  const ob::PlannerStatus status = planner->solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<JointVector> out;
+  for (std::size_t i = 0; i < path->getStateCount(); ++i)
+    out.push_back(toJoints(path->getState(i), dof));
+  out.front() = a;
+  out.back() = b;
+  return out;
+}
+
 }  // namespace
 
 struct RrtConnectPlanner::Impl {
@@ -175,65 +236,10 @@ struct RrtConnectPlanner::Impl {
     return *slot;
   }
 
-  /// One RRT-Connect call from a to b; nullopt when it finds nothing within the budget.
   std::optional<std::vector<JointVector>> rrt(ArmId arm, const JointVector& a, const JointVector& b,
                                               const Validity& v, int iterations, std::uint64_t seed,
                                               MotionStats& stats) {
-    // An invalid start or goal would make RRT-Connect wait for a valid goal sample (OMPL sleeps
-    // between attempts): answer at once.
-    if (!v.ok(world.checkState({arm, a, v.attached})) ||
-        !v.ok(world.checkState({arm, b, v.attached})))
-      return std::nullopt;
-    const int dof = world.dof(arm);
-    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
-    ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
-    // The joint limits, intersected with home +- sample_half_range (as the mcr roadmap), widened
-    // to hold the start and goal.
-    const JointVector lo = world.lowerLimits(arm), hi = world.upperLimits(arm),
-                      home = world.home(arm);
-    for (int j = 0; j < dof; ++j) {
-      const double l =
-          std::min({std::max(lo[j], home[j] - settings.sample_half_range), a[j], b[j]});
-      const double h =
-          std::max({std::min(hi[j], home[j] + settings.sample_half_range), a[j], b[j]});
-      bounds.setLow(static_cast<unsigned>(j), l);
-      bounds.setHigh(static_cast<unsigned>(j), h);
-    }
-    space->setBounds(bounds);
-    space->setStateSamplerAllocator(
-        [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<StateChecker>(si, v));
-    si->setMotionValidator(std::make_shared<MotionChecker>(si, v));
-    si->setup();
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-    for (int j = 0; j < dof; ++j) {
-      start[static_cast<unsigned>(j)] = a[j];
-      goal[static_cast<unsigned>(j)] = b[j];
-    }
-    pdef->setStartAndGoalStates(start, goal);
-    auto planner = std::make_shared<og::RRTConnect>(si);
-    planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-    if (settings.rrt_range > 0.0) planner->setRange(settings.rrt_range);
-    planner->setProblemDefinition(pdef);
-    int count = 0;
-    const auto t0 = Clock::now();
-    const double limit = settings.rrt_time_limit_s;
-    const ob::PlannerTerminationCondition ptc([&] {
-      return ++count > iterations ||
-             (limit > 0.0 && std::chrono::duration<double>(Clock::now() - t0).count() > limit);
-    });
-    ++stats.paths_computed;
-    const ob::PlannerStatus status = planner->solve(ptc);
-    if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
-    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    std::vector<JointVector> out;
-    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-      out.push_back(toJoints(path->getState(i), dof));
-    out.front() = a;
-    out.back() = b;
-    return out;
+    return rrtPath(settings, world, arm, a, b, v, iterations, seed, stats);
   }
 
   /// Plans a -> b strictly, then relaxed; labels collected at the resolution.
@@ -418,10 +424,42 @@ MotionResult RrtConnectPlanner::Impl::query(const MotionQuery& q) {
   return finish(result);
 }
 
+bool connectWithin(PlanningWorld& world, const PlannerSettings& settings, const ConnectQuery& q,
+                   std::vector<JointVector>& out) {
+  seedOmplOnce(settings.seed);
+  const collision::Attachment* att = q.attached ? &*q.attached : nullptr;
+  const Validity v{&world, q.arm, att, {}, false, settings.resolution, world.dof(q.arm), q.avoid};
+  MotionStats stats;
+  auto pts = rrtPath(settings, world, q.arm, q.from, q.to, v, q.iterations, q.seed, stats);
+  if (!pts) return false;
+  // Shortcut greedily (the farthest waypoint reachable in one certified straight motion), and
+  // keep the result only when every segment is certified.
+  auto certified = [&](const JointVector& x, const JointVector& y) {
+    const auto r = world.certifyMotion({q.arm, x, y, att, true, ~q.avoid});
+    return !r.fixed_collision && r.hits.none();
+  };
+  out.assign(1, pts->front());
+  for (std::size_t i = 0; i + 1 < pts->size();) {
+    std::size_t j = pts->size() - 1;
+    while (j > i + 1 && !certified((*pts)[i], (*pts)[j])) --j;
+    if (j == i + 1 && !certified((*pts)[i], (*pts)[j])) return false;
+    out.push_back((*pts)[j]);
+    i = j;
+  }
+  return true;
+}
+
 }  // namespace duet::planning
 
 /// The module's entry point (planning::makeMotionPlanner loads it with dlopen, so that only
 /// runs using rrtconnect load OMPL): a planner owning `world`.
+extern "C" bool duet_rrtconnect_connect(duet::planning::PlanningWorld& world,
+                                        const duet::planning::PlannerSettings& settings,
+                                        const duet::planning::ConnectQuery& query,
+                                        std::vector<duet::JointVector>& out) {
+  return duet::planning::connectWithin(world, settings, query, out);
+}
+
 extern "C" duet::planning::MotionPlanner* duet_make_rrtconnect(
     const duet::planning::PlannerSettings& settings, duet::planning::PlanningWorld* world) {
   return new duet::planning::RrtConnectPlanner(

@@ -35,6 +35,23 @@ def test_objective_reaches_the_pipeline():
         duet.plan(path, objective="fastest")
 
 
+def test_dispose_reaches_the_pipeline():
+    path = os.path.join(ROOT, "data", "scenes", "experiment2.yaml")
+    _, out, _ = cli("plan", path, "--dispose", "relocate", "--json", "-", "-q")
+    plan = duet.plan(path, dispose="relocate")
+    assert plan.to_json() == out
+    placed = json.loads(out)
+    assert placed["stats"]["relocations"] == placed["stats"]["removals"] > 0
+    for step in placed["steps"]:
+        for arm in ("R1", "R2"):
+            action = step[arm]
+            if action and action["action"] == "remove":
+                assert len(action["place_pose"]["xyz"]) == 3
+    assert "place_pose" not in duet.plan(path).to_json()
+    with pytest.raises(duet.Error, match="dispose"):
+        duet.plan(path, dispose="bin")
+
+
 def test_budget_reaches_the_planner():
     path = os.path.join(ROOT, "data", "scenes", "clutter", "shelf.yaml")
     for budget in (300, 1200):

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "duet/collision/collision_world.hpp"
-#include "duet/grasp/grasps.hpp"
+#include "duet/planning/planner_settings.hpp"
 #include "duet/scene/scene.hpp"
 #include "duet/task/plan.hpp"
 
@@ -30,6 +30,10 @@ struct PlacementSettings {
   /// Spots whose horizontal gap to every standing object is at least this (m), room for the
   /// hand, are tried before the others.
   double hand_room = 0.07;
+  /// A carry or way home that no straight or raised route gives is planned by RRT-Connect
+  /// (planning::connect) at most this many times per removal, each within this many iterations.
+  int max_connects = 6;
+  int connect_iterations = 1500;
 };
 
 /// What relocation did to a plan.
@@ -42,15 +46,17 @@ struct RelocationOutcome {
 
 /// Rewrites the removals of a solved `plan`, taken in plan order (steps in order, R1's action
 /// before R2's), so that each one sets its object down on the table instead of carrying it to
-/// the drop: after the lift the arm carries it to a place pose (upright as it stood, turned
+/// the drop (`planner`: its grasp settings, seed, resolution and sampling bounds for the free
+/// motions): after the lift the arm carries it to a place pose (upright as it stood, turned
 /// about z, resting on the table top, inside `world.scene().place_regions`, or anywhere on the
 /// table when there are none), descends, opens (the path's release), retreats along the
 /// grasp's approach with the hand open, and returns home. A place pose is kept only when
 ///  - the object standing there touches nothing that stands at that moment (every object not
 ///    removed in an earlier step, the places of earlier removals), with the collision padding;
-///  - the carry, descent, retreat and return are certified (CollisionWorld::certifyMotion)
-///    against everything standing, the other arm's object of the same step both where it stood
-///    and where it was set down;
+///  - the carry (straight, raised, along the drop path's carry, else RRT-Connect), the
+///    descent, the retreat (back along the approach, else up) and the way home are certified
+///    (CollisionWorld::certifyMotion) against everything standing, the other arm's object of the
+///    same step both where it stood and where it was set down;
 ///  - no path of the other arm (any step) and no later path of this arm, as the plan holds them
 ///    when the object is set down (removals still to relocate with their drop paths), touches
 ///    the object standing there (certified): the rest of the plan stays valid with it there.
@@ -58,7 +64,7 @@ struct RelocationOutcome {
 /// With `dispose` RelocateOrDrop a removal without such a place keeps its drop path; with
 /// Relocate the outcome is not solved, naming it. Deterministic; Drop leaves `plan` as it is.
 RelocationOutcome relocatePlan(const collision::CollisionWorld& world, task::Plan& plan,
-                               scene::Dispose dispose, const grasp::GraspSettings& grasp,
+                               scene::Dispose dispose, const planning::PlannerSettings& planner,
                                const PlacementSettings& settings = {});
 
 }  // namespace duet::placement

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "duet/planning/connect.hpp"
 #include "duet/planning/motion_planner.hpp"
 #include "duet/planning/planner_settings.hpp"
 #include "duet/planning/planning_world.hpp"
@@ -41,5 +42,9 @@ class RrtConnectPlanner final : public MotionPlanner {
   std::unique_ptr<PlanningWorld> owned_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// planning::connect's work, in the module (which links OMPL).
+bool connectWithin(PlanningWorld& world, const PlannerSettings& settings, const ConnectQuery& query,
+                   std::vector<JointVector>& out);
 
 }  // namespace duet::planning
