@@ -182,11 +182,10 @@ class Relocator {
   /// (the drop path's carry or return) as far as one of its waypoints and straight from there.
   /// `forward`: the route leaves `from` along `along` (a carry); else it joins `along` and
   /// follows it to `to` (a return).
-  std::optional<std::vector<JointVector>> route(PlacingWorld& w, ArmId a, const JointVector& from,
-                                                const JointVector& to,
-                                                const std::vector<JointVector>& along, bool forward,
-                                                const collision::Attachment* held,
-                                                const ObjectSet& standing) const {
+  std::optional<std::vector<JointVector>> route(
+      PlacingWorld& w, ArmId a, const JointVector& from, const JointVector& to,
+      const std::vector<JointVector>& along, bool forward, const collision::Attachment* held,
+      const ObjectSet& standing, std::vector<std::vector<JointVector>> extra = {}) const {
     std::vector<std::vector<JointVector>> tries;
     tries.push_back({from, to});
     if (auto f = raised(a, from, settings_.raise))
@@ -205,10 +204,21 @@ class Relocator {
       }
     if (auto f = raised(a, from, settings_.raise)) tries.push_back({from, *f, to});
     if (auto t = raised(a, to, settings_.raise)) tries.push_back({from, *t, to});
-    for (auto& r : tries) {
+    tries.insert(tries.end(), extra.begin(), extra.end());
+    // The quickest first: the joint-space length, and a stop at every waypoint.
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < tries.size(); ++i) {
+      auto& r = tries[i];
       r.erase(std::unique(r.begin(), r.end(), same), r.end());
-      if (freePath(w, a, r, held, standing)) return r;
+      double cost = 0.0;
+      for (std::size_t k = 0; k + 1 < r.size(); ++k)
+        cost += (r[k + 1] - r[k]).cwiseAbs().maxCoeff() + settings_.waypoint_cost;
+      order.emplace_back(cost, i);
     }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [cost, i] : order)
+      if (freePath(w, a, tries[i], held, standing)) return tries[i];
     if (connects_ >= settings_.max_connects) return std::nullopt;
     planning::ConnectQuery q{a,
                              from,
@@ -426,18 +436,14 @@ class Relocator {
     if (!carry) return fail(kCarry);
     const std::vector<JointVector> return_along(path.waypoints.begin() + path.release_index,
                                                 path.waypoints.end());
-    auto back_home =
-        route(w, a, *retreat, path.waypoints.back(), return_along, false, nullptr, after);
-    if (!back_home) {
-      // Back the way it came, the hand open: over the place, the carry reversed to the lift,
-      // down to the pre-grasp where the object stood, and the approach reversed to home.
-      std::vector<JointVector> way{*retreat, *pre};
-      way.insert(way.end(), carry->rbegin() + 1, carry->rend());
-      way.insert(way.end(), path.waypoints.rend() - static_cast<long>(path.grasp_index),
-                 path.waypoints.rend());
-      way.erase(std::unique(way.begin(), way.end(), same), way.end());
-      if (freePath(w, a, way, nullptr, after)) back_home = std::move(way);
-    }
+    // Back the way it came, the hand open: over the place, the carry reversed to the lift,
+    // down to the pre-grasp where the object stood, and the approach reversed to home.
+    std::vector<JointVector> way{*retreat, *pre};
+    way.insert(way.end(), carry->rbegin() + 1, carry->rend());
+    way.insert(way.end(), path.waypoints.rend() - static_cast<long>(path.grasp_index),
+               path.waypoints.rend());
+    const auto back_home = route(w, a, *retreat, path.waypoints.back(), return_along, false,
+                                 nullptr, after, {std::move(way)});
     if (!back_home) return fail(kReturn);
     ObjectSet only = ~ObjectSet();
     only.reset(static_cast<std::size_t>(c.ghost));

@@ -33,6 +33,9 @@ struct PlacementSettings {
   /// A carry or way home that no straight or raised route gives is planned by RRT-Connect
   /// (planning::connect) at most this many times per removal, each within this many iterations.
   int max_connects = 6;
+  /// Routes are tried quickest first: joint-space length (rad, the largest joint's) plus this
+  /// much per segment for the stop at its end.
+  double waypoint_cost = 0.5;
   int connect_iterations = 1500;
 };
 
