@@ -93,8 +93,8 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", options->seed, "seed (overrides the scene's)");
   cmd->add_flag("--optimal", options->optimal, "fewest actions, then fewest steps (exact search)");
   cmd->add_option("--objective", options->objective,
-                  "removals: the paper's plan, step by step; makespan: the same plan without the "
-                  "steps' lockstep where that ends sooner (each arm runs its own actions)")
+                  "removals: the paper's plan, step by step; makespan: the plan whose schedule "
+                  "without the steps' lockstep ends first (each arm runs its own actions)")
       ->check(CLI::IsMember({"removals", "makespan"}))
       ->default_val("removals");
   options->planner_settings.add(*cmd);

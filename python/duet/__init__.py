@@ -70,8 +70,8 @@ def plan(scene, planner="mcr", seed=None, optimal=False, budget=None, settings=N
     --budget`); None takes the robot file's roadmap_budget or the default. settings: a dict of
     planner settings by name, as `duet plan`'s flags set them ({"k_neighbors": 12} is
     `--k-neighbors 12`; planner_settings() lists them), applied last. objective: "removals"
-    (the paper's plan, step by step) or "makespan" (the same plan without the steps' lockstep
-    where that ends sooner), as `duet plan --objective`.
+    (the paper's plan, step by step) or "makespan" (the plan whose schedule without the steps'
+    lockstep ends first), as `duet plan --objective`.
     """
     if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int)):
         raise Error("budget: expected a whole number in [1, 1000000], got %r" % (budget,))

@@ -78,26 +78,6 @@ Timeline makeTimeline(const robot::ArmModel& arm, ArmId a, const task::Plan& pla
   return line;
 }
 
-/// Removable objects the action's path touches (with padding) in the scene as it was, its own
-/// object aside (targets included): they must have left their places before it starts.
-ObjectSet pathHits(collision::CollisionWorld& world, const task::Action& action) {
-  const planning::ActionPath& path = *action.path;
-  ObjectSet own;
-  own.set(static_cast<std::size_t>(action.object));
-  ObjectSet hits;
-  const collision::Attachment carried{action.object, path.tcp_T_object};
-  collision::Attachment lifting = carried;
-  lifting.lifting = true;
-  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
-    const collision::Attachment* held =
-        path.carriedOn(k) ? (k == path.grasp_index ? &lifting : &carried) : nullptr;
-    hits |=
-        world.certifyMotion({path.arm, path.waypoints[k], path.waypoints[k + 1], held, false, own})
-            .hits;
-  }
-  return hits & ~own;
-}
-
 /// Arm `waiter` may not leave sample `start` until arm 1 - waiter has reached sample `release`,
 /// the grasp that takes away the object it needs (from then on the object is in the other
 /// arm's hand, part of that arm in every cell test, until it is let go and gone): no cell past
@@ -108,12 +88,12 @@ struct Precedence {
   std::size_t start, release;
 };
 
-std::vector<Precedence> precedences(collision::CollisionWorld& world,
-                                    const std::array<Timeline, kNumArms>& lines) {
+std::vector<Precedence> precedences(const std::array<Timeline, kNumArms>& lines,
+                                    const NeededObjects& needed_by) {
   std::vector<Precedence> out;
   for (int b = 0; b < kNumArms; ++b)
     for (const Timeline::Part& x : lines[b].parts) {
-      const ObjectSet needed = pathHits(world, *x.action) | x.action->blocking_set;
+      const ObjectSet needed = needed_by(*x.action);
       for (const Timeline::Part& y : lines[1 - b].parts)
         if (needed.test(static_cast<std::size_t>(y.action->object)))
           out.push_back({b, x.first, y.grasp});
@@ -183,14 +163,40 @@ void placeTrajectories(const robot::ArmModel& arm, const Timeline& line,
 
 }  // namespace
 
+ObjectSet pathHits(collision::CollisionWorld& world, const task::Action& action) {
+  const planning::ActionPath& path = *action.path;
+  ObjectSet own;
+  own.set(static_cast<std::size_t>(action.object));
+  ObjectSet hits;
+  const collision::Attachment carried{action.object, path.tcp_T_object};
+  collision::Attachment lifting = carried;
+  lifting.lifting = true;
+  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+    const collision::Attachment* held =
+        path.carriedOn(k) ? (k == path.grasp_index ? &lifting : &carried) : nullptr;
+    hits |=
+        world.certifyMotion({path.arm, path.waypoints[k], path.waypoints[k + 1], held, false, own})
+            .hits;
+  }
+  return hits & ~own;
+}
+
 std::optional<TimedPlan> schedulePlan(collision::CollisionWorld& world, const task::Plan& plan,
                                       const ExecutionSettings& settings, double beat) {
+  return schedulePlan(world, plan, settings, beat, [&world](const task::Action& action) {
+    return pathHits(world, action) | action.blocking_set;
+  });
+}
+
+std::optional<TimedPlan> schedulePlan(collision::CollisionWorld& world, const task::Plan& plan,
+                                      const ExecutionSettings& settings, double beat,
+                                      const NeededObjects& needed) {
   const robot::RobotModel& robot = world.robot();
   std::array<Timeline, kNumArms> lines;
   for (int a = 0; a < kNumArms; ++a) lines[a] = makeTimeline(robot.arms[a], a, plan, settings);
   // makeTimeline's `held` points into its own parts; moving the timeline keeps the parts'
   // heap storage, so the pointers stay valid.
-  const std::vector<Precedence> order = precedences(world, lines);
+  const std::vector<Precedence> order = precedences(lines, needed);
   if (lowerBound(lines, order) >= beat - 1e-9) return std::nullopt;
 
   CoordinationSettings cs;

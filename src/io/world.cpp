@@ -7,7 +7,7 @@
 #include <tuple>
 
 #include "duet/core/error.hpp"
-#include "duet/execution/schedule.hpp"
+#include "duet/execution/makespan_search.hpp"
 #include "duet/execution/timing.hpp"
 #include "duet/grasp/grasps.hpp"
 #include "duet/io/robot_io.hpp"
@@ -221,6 +221,9 @@ PlanRun planWorld(World& world, const Settings& settings) {
         planning::makeMotionPlanner(settings.planner, *world.collision, world.known_grasps);
     const task::TaskProblem problem{world.scene.targets, world.scene.assign};
     run.plan = task::planTasks(*planner, problem, settings.task);
+    if (settings.objective == Objective::Makespan && run.plan.status == task::PlanStatus::Solved)
+      run.timed = execution::planMakespan(*world.collision, *planner, problem.targets,
+                                          problem.assign, settings.execution, run.plan);
   }
   // A target that no allowed arm has a reachable grasp of proves "no solution" by itself,
   // whatever else the search relied on; the reason gives the grasps' failures.
@@ -228,13 +231,8 @@ PlanRun planWorld(World& world, const Settings& settings) {
     run.plan.reason = world.unreachable_targets.begin()->second + " (proven)";
     run.plan.proven = true;
   }
-  if (run.plan.status == task::PlanStatus::Solved) {
+  if (run.plan.status == task::PlanStatus::Solved && !run.timed)
     run.timed = execution::timePlan(*world.collision, run.plan, settings.execution);
-    if (settings.objective == Objective::Makespan)
-      if (auto scheduled = execution::schedulePlan(*world.collision, run.plan, settings.execution,
-                                                   run.timed->makespan))
-        run.timed = std::move(*scheduled);
-  }
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }

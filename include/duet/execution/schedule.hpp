@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -36,5 +37,19 @@ namespace duet::execution {
 std::optional<TimedPlan> schedulePlan(collision::CollisionWorld& world, const task::Plan& plan,
                                       const ExecutionSettings& settings = {},
                                       double beat = std::numeric_limits<double>::infinity());
+
+/// Removable objects `action`'s path touches in the scene as it was (certifyMotion along each
+/// segment, padding and certify_margin included), its own object aside, targets included: what
+/// must have left its place before the action starts.
+ObjectSet pathHits(collision::CollisionWorld& world, const task::Action& action);
+
+/// What an action needs away before it starts; schedulePlan's own is pathHits | blocking_set.
+using NeededObjects = std::function<ObjectSet(const task::Action& action)>;
+
+/// schedulePlan with `needed` for what each action needs away (the makespan search passes
+/// blocking sets that already hold the path's hits, computed once per answer).
+std::optional<TimedPlan> schedulePlan(collision::CollisionWorld& world, const task::Plan& plan,
+                                      const ExecutionSettings& settings, double beat,
+                                      const NeededObjects& needed);
 
 }  // namespace duet::execution

@@ -45,6 +45,9 @@ struct ExecutionSettings {
   /// The same for the whole-plan schedule without lockstep (schedulePlan), whose diagram spans
   /// every action of both arms: beyond this many cells tested the lockstep timing stands.
   std::size_t max_schedule_checks = 2'000'000;
+  /// The makespan objective's search over task plans (MakespanSearch) stops after this many
+  /// sequences searched; the best plan found by then stands.
+  std::size_t max_makespan_nodes = 2'000;
 };
 
 /// A synchronized rest-to-rest trapezoidal (or triangular) profile of the path parameter

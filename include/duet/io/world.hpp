@@ -21,10 +21,12 @@
 namespace duet {
 
 /// What a plan is chosen for. Removals: the paper's (fewest removals, then fewest steps), timed
-/// step by step, both arms of a step starting together. Makespan: the same task plan, and its
-/// actions scheduled without the steps' lockstep (execution::schedulePlan) when that ends
-/// sooner: each arm runs its own actions, waiting only for the objects it needs gone and for
-/// the other arm. The search over task plans for the shortest schedule is not there yet.
+/// step by step, both arms of a step starting together. Makespan: the shortest schedule found
+/// (execution::planMakespan): the removals plan, timed in lockstep or scheduled without the
+/// steps' lockstep (execution::schedulePlan: each arm runs its own actions, waiting only for the
+/// objects it needs gone and for the other arm), or a plan of execution::MakespanSearch (which
+/// arm removes and grasps what, in which order, each action asked with the objects before it
+/// gone), whichever schedule ends first; never later than the removals plan.
 enum class Objective { Removals, Makespan };
 
 /// "removals" or "makespan"; parseObjective throws duet::Error for anything else.
