@@ -7,7 +7,7 @@ duet_module_tests(planning  DEPS duet_io)
 duet_module_tests(task      DEPS duet_io)
 duet_module_tests(execution DEPS duet_io)
 if(DUET_SANITIZE)  # the makespan search's brute force: 100 generated scenes in Release
-  target_compile_definitions(duet_execution_tests PRIVATE DUET_MAKESPAN_SCENES=6)
+  target_compile_definitions(duet_execution_tests PRIVATE DUET_MAKESPAN_SCENES=8)
 endif()
 duet_module_tests(validate  DEPS duet_io)
 duet_module_tests(io)

@@ -218,7 +218,7 @@ MakespanSearch::Result MakespanSearch::search(double beat, std::size_t max_nodes
     for (ObjectId t : targets_) left += gone.test(static_cast<std::size_t>(t)) ? 0 : 1;
     const std::size_t idle = static_cast<std::size_t>(kNumArms - std::popcount(finished));
     if (left > idle || num_targets == 0) return;
-    // Children, most promising first: the busier arm's time after it, then the action's own.
+    // Children, most promising first: the chain bound after it, then the action's own time.
     std::vector<std::tuple<double, double, ArmId, std::size_t, const CandidateAction*>> children;
     for (ArmId r = 0; r < kNumArms; ++r) {
       if (finished & (1u << r)) continue;

@@ -52,7 +52,7 @@ void bruteForce(execution::MakespanSearch& search, const ObjectSet& gone, unsign
   }
 }
 
-/// 100 (6 in sanitizer trees); the environment's DUET_MAKESPAN_SCENES overrides it.
+/// 100 (8 in sanitizer trees); the environment's DUET_MAKESPAN_SCENES overrides it.
 int scenesToCheck() {
   if (const char* n = std::getenv("DUET_MAKESPAN_SCENES")) return std::atoi(n);
 #ifdef DUET_MAKESPAN_SCENES
@@ -62,11 +62,18 @@ int scenesToCheck() {
 #endif
 }
 
-TEST(MakespanSearch, EqualsTheBruteForceOnSmallGeneratedScenes) {
+/// Four shards of the scenes, for ctest to run side by side: scenes 4k to 4k + 3 (3 to 6
+/// objects) in shard k % 4.
+constexpr int kShards = 4;
+class BruteForce : public ::testing::TestWithParam<int> {};
+
+TEST_P(BruteForce, EqualsTheSearchOnSmallGeneratedScenes) {
   const int scenes = scenesToCheck();
-  int solved = 0, improved = 0, checked_valid = 0;
+  int tried = 0, solved = 0, improved = 0, checked_valid = 0;
   double base_sum = 0.0, best_sum = 0.0;
   for (int i = 0; i < scenes; ++i) {
+    if ((i / kShards) % kShards != GetParam()) continue;
+    ++tried;
     io::GeneratorSettings g;
     g.num_objects = 3 + i % 4;
     g.seed = static_cast<std::uint64_t>(1 + i);
@@ -114,12 +121,13 @@ TEST(MakespanSearch, EqualsTheBruteForceOnSmallGeneratedScenes) {
       ++checked_valid;
     }
   }
-  std::cout << scenes << " scenes, " << solved << " solved, " << improved
-            << " shorter than the default plan's schedule (" << checked_valid
-            << " validated); mean makespan " << (solved ? base_sum / solved : 0.0) << " -> "
-            << (solved ? best_sum / solved : 0.0) << " s\n";
-  EXPECT_GT(solved, scenes / 2);
+  std::cout << "shard " << GetParam() << ": " << tried << " scenes, " << solved << " solved, "
+            << improved << " shorter than the default plan's schedule (" << checked_valid
+            << " validated); makespan sum " << base_sum << " -> " << best_sum << " s\n";
+  EXPECT_GE(2 * solved, tried);
 }
+
+INSTANTIATE_TEST_SUITE_P(MakespanSearch, BruteForce, ::testing::Range(0, kShards));
 
 TEST(MakespanSearch, PlanWorldIsDeterministicAndNeverLonger) {
   io::GeneratorSettings g;

@@ -56,7 +56,8 @@ struct Plan {
   /// The search that produced the answer: "algorithm1" (the paper's, alone), "backtracking"
   /// (the complete backtracking after Algorithm 1 found nothing), "exact" (--optimal's search,
   /// asked for or after the backtracking's budget ran out), "closure" (the removal closure,
-  /// when the exact search's budget ran out too). See planTasks.
+  /// when the exact search's budget ran out too), "requery" (the re-query closure), "makespan"
+  /// (under the makespan objective, a plan of execution::MakespanSearch). See planTasks.
   std::string search{};
   /// How often the motion planner's budget was drawn on (MotionPlanner::expand) before this
   /// answer: 0 when the first search answered.
