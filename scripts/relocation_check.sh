@@ -7,7 +7,9 @@
 # its reason.
 # usage: scripts/relocation_check.sh [N=200] [first_seed=1]
 #   Env: DUET (binary), PLANNER (mcr | rrtconnect), OBJECTIVE (removals | makespan),
-#        RESIM=0 to skip scripts/resim.py (slow: about a second a plan)
+#        RESIM=0 to skip scripts/resim.py (slow: about a second a plan), CHECK=0 to skip both
+#        checkers, KEEP=DIR to keep each scene and its two plans there (seed-N.yaml,
+#        seed-N.drop.json, seed-N.relocate.json)
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-200}
@@ -28,6 +30,12 @@ for ((i = 0; i < n; i++)); do
   d=$?
   "$duet" plan "$tmp/s.yaml" "${common[@]}" --dispose relocate --json "$tmp/r.json" 2>/dev/null
   r=$?
+  if [[ -n ${KEEP:-} ]]; then
+    mkdir -p "$KEEP"
+    cp "$tmp/s.yaml" "$KEEP/seed-$seed.yaml"
+    cp "$tmp/d.json" "$KEEP/seed-$seed.drop.json"
+    cp "$tmp/r.json" "$KEEP/seed-$seed.relocate.json"
+  fi
   ((d == 0)) && drop=$((drop + 1))
   line="seed $seed ($objects objects): drop $([[ $d == 0 ]] && echo solved || echo no)"
   if ((r == 0)); then
@@ -36,12 +44,15 @@ for ((i = 0; i < n; i++)); do
     k=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["stats"].get("relocations", 0))' "$tmp/r.json")
     relocations=$((relocations + k))
     verdict=valid
-    "$duet" validate "$tmp/s.yaml" "$tmp/r.json" >"$tmp/v" 2>&1 || verdict="INVALID by duet validate: $(tail -1 "$tmp/v")"
+    [[ ${CHECK:-1} == 0 ]] && verdict=unchecked
+    if [[ $verdict == valid ]] && ! "$duet" validate "$tmp/s.yaml" "$tmp/r.json" >"$tmp/v" 2>&1; then
+      verdict="INVALID by duet validate: $(tail -1 "$tmp/v")"
+    fi
     if [[ ${RESIM:-1} != 0 && $verdict == valid ]]; then
       /usr/bin/python3 "$root/scripts/resim.py" "$tmp/s.yaml" "$tmp/r.json" >"$tmp/v" 2>&1 ||
         verdict="INVALID by resim.py: $(tail -1 "$tmp/v")"
     fi
-    [[ $verdict == valid ]] || invalid=$((invalid + 1))
+    [[ $verdict == valid || $verdict == unchecked ]] || invalid=$((invalid + 1))
     line+=", relocate solved ($k set down), $verdict"
   elif ((r == 1)); then
     reason=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["reason"])' "$tmp/r.json")

@@ -8,7 +8,7 @@
 #include <tuple>
 
 #include "duet/core/error.hpp"
-#include "duet/execution/schedule.hpp"
+#include "duet/execution/makespan_search.hpp"
 #include "duet/execution/timing.hpp"
 #include "duet/grasp/grasps.hpp"
 #include "duet/io/robot_io.hpp"
@@ -223,6 +223,9 @@ PlanRun planWorld(World& world, const Settings& settings) {
         planning::makeMotionPlanner(settings.planner, *world.collision, world.known_grasps);
     const task::TaskProblem problem{world.scene.targets, world.scene.assign};
     run.plan = task::planTasks(*planner, problem, settings.task);
+    if (settings.objective == Objective::Makespan && run.plan.status == task::PlanStatus::Solved)
+      run.timed = execution::planMakespan(*world.collision, *planner, problem.targets,
+                                          problem.assign, settings.execution, run.plan);
   }
   // A target that no allowed arm has a reachable grasp of proves "no solution" by itself,
   // whatever else the search relied on; the reason gives the grasps' failures.
@@ -231,8 +234,11 @@ PlanRun planWorld(World& world, const Settings& settings) {
     run.plan.proven = true;
   }
   if (run.plan.status == task::PlanStatus::Solved && settings.dispose != scene::Dispose::Drop) {
+    // The plan's removals (the makespan search's, timed with their drop paths) set down on
+    // the table; the timing is then redone for the new paths.
     const auto placed = placement::relocatePlan(*world.collision, run.plan, settings.dispose,
                                                 settings.planner, settings.placement);
+    run.timed.reset();
     if (!placed.solved) {
       run.plan.status = task::PlanStatus::NoSolution;
       run.plan.steps.clear();
@@ -240,15 +246,15 @@ PlanRun planWorld(World& world, const Settings& settings) {
       run.plan.reason = placed.reason + " (not proven: place poses are searched on a " +
                         std::to_string(std::lround(settings.placement.grid_step * 1000.0)) +
                         " mm grid, for the task plan found with the objects dropped)";
-    }
-  }
-  if (run.plan.status == task::PlanStatus::Solved) {
-    run.timed = execution::timePlan(*world.collision, run.plan, settings.execution);
-    if (settings.objective == Objective::Makespan)
+    } else if (settings.objective == Objective::Makespan) {
+      run.timed = execution::timePlan(*world.collision, run.plan, settings.execution);
       if (auto scheduled = execution::schedulePlan(*world.collision, run.plan, settings.execution,
                                                    run.timed->makespan))
         run.timed = std::move(*scheduled);
+    }
   }
+  if (run.plan.status == task::PlanStatus::Solved && !run.timed)
+    run.timed = execution::timePlan(*world.collision, run.plan, settings.execution);
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }
