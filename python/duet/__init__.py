@@ -70,16 +70,11 @@ def plan(scene, planner="mcr", seed=None, optimal=False, budget=None, settings=N
     --budget`); None takes the robot file's roadmap_budget or the default. settings: a dict of
     planner settings by name, as `duet plan`'s flags set them ({"k_neighbors": 12} is
     `--k-neighbors 12`; planner_settings() lists them), applied last. objective: "removals"
-<<<<<<< HEAD
-    (the paper's plan, step by step) or "makespan" (the same plan without the steps' lockstep
-    where that ends sooner), as `duet plan --objective`. dispose: None takes the scene's
+    (the paper's plan, step by step) or "makespan" (the plan whose schedule without the steps'
+    lockstep ends first), as `duet plan --objective`. dispose: None takes the scene's
     `dispose` (default "drop": removed objects leave the table at the arm's drop); "relocate"
     sets each one down on the table (the scene's place_regions), "relocate,drop" drops those
     without a place, as `duet plan --dispose`.
-=======
-    (the paper's plan, step by step) or "makespan" (the plan whose schedule without the steps'
-    lockstep ends first), as `duet plan --objective`.
->>>>>>> makespan
     """
     if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int)):
         raise Error("budget: expected a whole number in [1, 1000000], got %r" % (budget,))

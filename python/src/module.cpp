@@ -80,9 +80,12 @@ std::shared_ptr<PyPlan> plan(const ScenePtr& scene, const std::string& planner,
       "budget: expected a whole number in [1, 1000000], got " + std::to_string(budget.value_or(0)));
   std::optional<int> vertices;
   if (budget) vertices = static_cast<int>(*budget);
-  const PlanOptions options{
-      planning::parsePlannerKind(planner), seed, optimal, vertices, parseObjective(objective),
-      dispose ? std::optional(scene::parseDispose(*dispose)) : std::nullopt};
+  const PlanOptions options{planning::parsePlannerKind(planner),
+                            seed,
+                            optimal,
+                            vertices,
+                            parseObjective(objective),
+                            dispose ? std::optional(scene::parseDispose(*dispose)) : std::nullopt};
   Settings settings = scene->world->settings(options);
   applySettings(overrides, settings.planner);
   auto out = std::make_shared<PyPlan>();

@@ -78,29 +78,6 @@ Timeline makeTimeline(const robot::ArmModel& arm, ArmId a, const task::Plan& pla
   return line;
 }
 
-<<<<<<< HEAD
-/// Removable objects the action's path touches (with padding) in the scene as it was, its own
-/// object aside (targets included): they must have left their places before it starts.
-ObjectSet pathHits(collision::CollisionWorld& world, const task::Action& action) {
-  const planning::ActionPath& path = *action.path;
-  ObjectSet own;
-  own.set(static_cast<std::size_t>(action.object));
-  ObjectSet hits;
-  const collision::Attachment carried{action.object, path.tcp_T_object};
-  collision::Attachment lifting = carried;
-  lifting.lifting = true;
-  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
-    const collision::Attachment* held =
-        path.carriedOn(k) ? (path.touchesSupport(k) ? &lifting : &carried) : nullptr;
-    hits |=
-        world.certifyMotion({path.arm, path.waypoints[k], path.waypoints[k + 1], held, false, own})
-            .hits;
-  }
-  return hits & ~own;
-}
-
-=======
->>>>>>> makespan
 /// Arm `waiter` may not leave sample `start` until arm 1 - waiter has reached sample `release`,
 /// the grasp that takes away the object it needs (from then on the object is in the other
 /// arm's hand, part of that arm in every cell test, until it is let go and gone): no cell past
@@ -196,7 +173,7 @@ ObjectSet pathHits(collision::CollisionWorld& world, const task::Action& action)
   lifting.lifting = true;
   for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
     const collision::Attachment* held =
-        path.carriedOn(k) ? (k == path.grasp_index ? &lifting : &carried) : nullptr;
+        path.carriedOn(k) ? (path.touchesSupport(k) ? &lifting : &carried) : nullptr;
     hits |=
         world.certifyMotion({path.arm, path.waypoints[k], path.waypoints[k + 1], held, false, own})
             .hits;

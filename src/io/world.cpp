@@ -9,6 +9,7 @@
 
 #include "duet/core/error.hpp"
 #include "duet/execution/makespan_search.hpp"
+#include "duet/execution/schedule.hpp"
 #include "duet/execution/timing.hpp"
 #include "duet/grasp/grasps.hpp"
 #include "duet/io/robot_io.hpp"
