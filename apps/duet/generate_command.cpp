@@ -14,7 +14,7 @@ void addGenerateCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "generate", "Write a random, reachable, non-overlapping clutter scene with two targets");
   cmd->add_option("--objects", settings->num_objects, "removable objects, targets included")
-      ->check(CLI::Range(2, 120));
+      ->check(CLI::Range(2, static_cast<int>(kMaxObjects)));
   cmd->add_option("--seed", settings->seed, "random seed");
   auto layout = std::make_shared<std::string>("dense");
   cmd->add_option("--layout", *layout,

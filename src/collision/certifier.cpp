@@ -112,9 +112,25 @@ double advance(Query& q, ArmId arm, CheckResult& out, double limit) {
         }
     out.fixed_collision = fixed;
   }
-  for (int o = 0; o < static_cast<int>(m.removable.size()); ++o) {
-    if (o == d.carried_id || out.hits.test(o)) continue;
-    if (obstacle(m.removable[o], false, nullptr, 0)) out.hits.set(o);
+  if (m.object_grid.used()) {
+    // The objects `obstacle` does not pass over at the largest step (`limit`): within a
+    // group's sweep or the margin of its box, or the carried object's of its box.
+    const double grow = (1.0 + 1e-9) * limit;
+    ObjectSet near;
+    for (std::size_t g = 0; g < k.groups.size(); ++g)
+      m.object_grid.collect(d.group_box[g], std::max(margin, grow * d.group_sweep[g]) + 1e-12,
+                            near);
+    if (d.carried)
+      m.object_grid.collect(d.carried->box, std::max(margin, grow * d.carried_sweep) + 1e-12, near);
+    near &= ~out.hits;
+    if (d.carried_id >= 0) near.reset(static_cast<std::size_t>(d.carried_id));
+    for (std::size_t o = near._Find_first(); o < near.size(); o = near._Find_next(o))
+      if (obstacle(m.removable[o], false, nullptr, 0)) out.hits.set(o);
+  } else {
+    for (int o = 0; o < static_cast<int>(m.removable.size()); ++o) {
+      if (o == d.carried_id || out.hits.test(o)) continue;
+      if (obstacle(m.removable[o], false, nullptr, 0)) out.hits.set(o);
+    }
   }
   d.last_limiter = d.limiter;
   return step;

@@ -250,6 +250,11 @@ CollisionModel::CollisionModel(const robot::RobotModel& robot, const scene::Scen
   }
   for (const auto& f : scene.fixed) m.fixed.push_back(placed(f.id, f.shape, pad, f.pose));
   for (const auto& o : scene.objects) m.removable.push_back(placed(o.id, o.shape, pad, o.pose));
+  if (settings.object_grid) {
+    std::vector<Aabb> boxes;
+    for (const Body& o : m.removable) boxes.push_back(o.box);
+    m.object_grid = detail::ObjectGrid(boxes);
+  }
 
   const int n_cells = static_cast<int>(m.cells.size());
   for (int a = 0; a < kNumArms; ++a) {

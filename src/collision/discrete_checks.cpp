@@ -106,20 +106,33 @@ void removableHits(Query& q, ArmId arm, ObjectSet& hits, bool bodies) {
   const CollisionModel::Data& m = q.m;
   const ArmState& d = q.posed(arm);
   const ArmBodies& k = *d.model;
-  for (int o = 0; o < static_cast<int>(m.removable.size()); ++o) {
-    if (o == d.carried_id || hits.test(o)) continue;
+  const bool bp = m.settings.broad_phase;
+  const auto check = [&](int o) {
     const Body& obj = m.removable[o];
-    if (m.settings.broad_phase && !d.box.overlaps(obj.box)) continue;
+    if (bp && !d.box.overlaps(obj.box)) return;
     bool hit = d.carried && q.touch(*d.carried, obj);
     for (std::size_t g = 0; !hit && g < k.groups.size(); ++g) {
-      if (m.settings.broad_phase && !d.group_box[g].overlaps(obj.box)) continue;
+      if (bp && !d.group_box[g].overlaps(obj.box)) continue;
       for (int i : k.groups[g].members)
         if ((bodies || k.closed_only[static_cast<std::size_t>(i)]) &&
             (hit = q.touch(d.bodies[i], obj)))
           break;
     }
     if (hit) hits.set(o);
+  };
+  if (bp && m.object_grid.used()) {
+    // Only objects whose boxes overlap a group's box or the carried object's can be hit.
+    ObjectSet near;
+    if (d.carried) m.object_grid.collect(d.carried->box, 0.0, near);
+    for (const Aabb& box : d.group_box) m.object_grid.collect(box, 0.0, near);
+    near &= ~hits;
+    if (d.carried_id >= 0) near.reset(static_cast<std::size_t>(d.carried_id));
+    for (std::size_t o = near._Find_first(); o < near.size(); o = near._Find_next(o))
+      check(static_cast<int>(o));
+    return;
   }
+  for (int o = 0; o < static_cast<int>(m.removable.size()); ++o)
+    if (o != d.carried_id && !hits.test(o)) check(o);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 
 #include "body.hpp"
 #include "duet/collision/collision_model.hpp"
+#include "object_grid.hpp"
 
 namespace duet::collision::detail {
 
@@ -96,6 +97,7 @@ struct CollisionModel::Data {
   detail::Body exact_table;             // unpadded, for lifted objects
   std::vector<detail::Body> fixed;      // the scene's fixed objects
   std::vector<detail::Body> removable;  // the scene's removable objects
+  detail::ObjectGrid object_grid;       // over their boxes (used() false: look at every one)
   /// Per removable object, as carried: at its true size, and shrunk by attached_tolerance
   /// (while lifting, against the exact table it stood on).
   std::vector<detail::BodyGeometry> carried, lifted;

@@ -190,6 +190,7 @@ class Generator {
         table_(symmetric(s.table_x_min, s.table_x_max, s.table_y_max)) {}
 
   scene::Scene run() {
+    radius_min_ = smallestRadius();
     radius_cap_ = radiusCap();
     scene::Scene scene;
     scene.name = s_.name.empty() ? "generated_n" + std::to_string(s_.num_objects) + "_s" +
@@ -253,10 +254,10 @@ class Generator {
     d.box = box;
     d.height = round4(rng_.uniform(s_.height_min, s_.height_max));
     if (!box) {
-      d.radius = round4(rng_.uniform(s_.radius_min, radius_cap_));
+      d.radius = round4(rng_.uniform(radius_min_, radius_cap_));
       return d;
     }
-    const double rho = rng_.uniform(s_.radius_min, radius_cap_);
+    const double rho = rng_.uniform(radius_min_, radius_cap_);
     const double angle = rng_.uniform(M_PI / 6, M_PI / 3);  // side ratio 1 .. sqrt(3)
     d.sx = round4(2 * rho * std::cos(angle));
     d.sy = round4(2 * rho * std::sin(angle));
@@ -265,27 +266,40 @@ class Generator {
     return d;
   }
 
-  /// Largest radius drawn, so that the footprints (grown by half the gap) cover at most
-  /// kDensity of the region (Sparse: the table region; grown likewise) on average: random
-  /// placement gets slow, then stuck, well before the densest packing (random sequential
-  /// adsorption of discs jams near 0.55), so dense scenes get smaller objects. Never below
-  /// radius_min.
-  double radiusCap() const {
+  /// Mean footprint radius at which the footprints (grown by half the gap) cover kDensity of
+  /// the region (Sparse: the table region; grown likewise) on average: random placement gets
+  /// slow, then stuck, well before the densest packing (random sequential adsorption of discs
+  /// jams near 0.55).
+  double meanRadius() const {
     constexpr double kDensity = 0.33;
     const Region& r = s_.layout == Layout::Dense ? region_ : table_;
     const double area = (r.x_max - r.x_min + s_.min_gap) * (r.y_max - r.y_min + s_.min_gap);
-    const double mean = std::sqrt(kDensity * area / (s_.num_objects * M_PI)) - 0.5 * s_.min_gap;
-    return std::clamp(2 * mean - s_.radius_min, s_.radius_min, s_.radius_max);
+    return std::sqrt(kDensity * area / (s_.num_objects * M_PI)) - 0.5 * s_.min_gap;
   }
 
-  /// The smallest version of `d`: radius_min, same proportions.
+  /// Smallest radius drawn: radius_min, except in a Sparse table too small for num_objects
+  /// objects of radius_min (more than 122 on dual_ur5's table), where every object gets the
+  /// mean radius, at least kSmallestSparseRadius.
+  double smallestRadius() const {
+    constexpr double kSmallestSparseRadius = 0.005;
+    if (s_.layout != Layout::Sparse) return s_.radius_min;
+    return std::clamp(meanRadius(), std::min(kSmallestSparseRadius, s_.radius_min), s_.radius_min);
+  }
+
+  /// Largest radius drawn, so that the mean radius is meanRadius(): dense scenes get smaller
+  /// objects. Never below the smallest radius.
+  double radiusCap() const {
+    return std::clamp(2 * meanRadius() - radius_min_, radius_min_, s_.radius_max);
+  }
+
+  /// The smallest version of `d`: the smallest radius, same proportions.
   Draw smallest(const Draw& d) const {
     Draw out = d;
     if (!d.box) {
-      out.radius = round4(s_.radius_min);
+      out.radius = round4(radius_min_);
       return out;
     }
-    const double scale = s_.radius_min / d.radius;
+    const double scale = radius_min_ / d.radius;
     out.sx = std::floor(d.sx * scale * 1e4) / 1e4;
     out.sy = std::floor(d.sy * scale * 1e4) / 1e4;
     out.radius = 0.5 * std::hypot(out.sx, out.sy);
@@ -383,7 +397,7 @@ class Generator {
   const GeneratorSettings& s_;
   Random rng_;
   const Region region_, table_;
-  double radius_cap_ = 0;
+  double radius_min_ = 0, radius_cap_ = 0;
   std::vector<Footprint> placed_;
   std::vector<bool> blocker_;       ///< per placed object: a Sparse target's blocker
   int blockers_[2] = {0, 0};        ///< Sparse: blockers placed per target

@@ -17,8 +17,8 @@ namespace duet::io::detail {
 
 /// Nodes a document may hold (counted before it is built) and a reader may visit, aliases
 /// counted each time they are read: a document whose anchors expand exponentially (billion
-/// laughs) is refused at this count. A scene of kMaxObjects objects with 8 grasps each has
-/// about 16 000.
+/// laughs) is refused at this count. A scene of kMaxObjects (512) objects with 8 grasps
+/// each has about 64 000.
 inline constexpr std::size_t kMaxYamlNodes = 200'000;
 
 /// Text of `path`, at most `max_bytes`; `what` names the file's kind in messages ("a scene

@@ -57,10 +57,10 @@ TEST(Limits, HundredThousandObjectsAreRefusedBeforeTheDocumentIsBuilt) {
 
 TEST(Limits, MoreObjectsThanAnObjectSetHoldsAreRefused) {
   std::string text = kHeader + "objects:\n";
-  for (int i = 0; i < 129; ++i) text += object(i);
+  for (int i = 0; i < 513; ++i) text += object(i);
   text += "targets: [O1]\n";
   EXPECT_EQ(errorOf([&] { parseScene(text, "t.yaml"); }),
-            "t.yaml:4: key 'objects': expected at most 128 removable objects, got 129");
+            "t.yaml:4: key 'objects': expected at most 512 removable objects, got 513");
 }
 
 /// A sparse file of `bytes` (no disk blocks written).

@@ -272,9 +272,9 @@ TEST(GenerateScene, InvalidSettingsAreRefused) {
   GeneratorSettings g;
   g.num_objects = 1;
   EXPECT_EQ(messageOf(g),
-            "generateScene: num_objects: expected 2..128 (two targets included), got 1");
+            "generateScene: num_objects: expected 2..512 (two targets included), got 1");
   g = {};
-  g.num_objects = 129;
+  g.num_objects = 513;
   EXPECT_NE(messageOf(g), "");
   g = {};
   g.radius_min = 0.05;
@@ -416,6 +416,24 @@ TEST(GenerateSceneSparse, PassesTheGeometricCheckOfDualUr5) {
     }
 }
 
+TEST(GenerateSceneSparse, FiveHundredObjectsFitTheTable) {
+  // Beyond what the table holds at radius_min, every object gets one smaller radius.
+  const robot::RobotModel robot = loadRobot("dual_ur5");
+  for (int seed = 1; seed <= 2; ++seed) {
+    const GeneratorSettings g = sparseFor(500, static_cast<std::uint64_t>(seed));
+    scene::Scene s = generateScene(g);
+    ASSERT_EQ(s.objects.size(), 500u);
+    const double r = extent(s.objects[0])[1] - s.objects[0].pose.translation().x();
+    EXPECT_GE(r, 0.005 - 1e-9);
+    EXPECT_LT(r, g.radius_min);
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+      for (std::size_t j = i + 1; j < s.objects.size(); ++j)
+        ASSERT_GE(gapBetween(s, i, j), g.min_gap - 1e-9) << i << " " << j << " seed " << seed;
+    s.source = "generated.yaml";
+    EXPECT_NO_THROW(checkSceneGeometry(s, robot)) << "seed " << seed;
+  }
+}
+
 TEST(GenerateSceneSparse, InvalidSettingsAreRefused) {
   GeneratorSettings g = sparseFor(10, 1);
   EXPECT_EQ(messageOf(g), "");
@@ -429,7 +447,7 @@ TEST(GenerateSceneSparse, InvalidSettingsAreRefused) {
             "holds an object of radius_max, got x [0.25, 1.05], |y| <= 0.02");
   g = sparseFor(10, 1);
   g.max_blockers_per_target = -1;
-  EXPECT_EQ(messageOf(g), "generateScene: max_blockers_per_target: expected 0..128, got -1");
+  EXPECT_EQ(messageOf(g), "generateScene: max_blockers_per_target: expected 0..512, got -1");
   g = sparseFor(10, 1);
   g.target_separation = 2.0;
   EXPECT_EQ(messageOf(g).rfind("generateScene: target_separation/target_clearance: expected two "
@@ -457,13 +475,14 @@ TEST(GenerateSceneSparse, InvalidSettingsAreRefused) {
   g.y_max = 0.05;
   EXPECT_EQ(messageOf(g).rfind("generateScene: y_max: expected at least 2 radius_max", 0), 0u)
       << messageOf(g);
-  // An overcrowded table fails like the dense layout, naming the table region.
-  g = sparseFor(128, 1);
-  g.table_x_max = 0.9;
-  g.table_y_max = 0.5;
+  // An overcrowded table fails like the dense layout, naming the table region: 512 objects of
+  // the smallest radius (5 mm) and their gaps need more than its area.
+  g = sparseFor(512, 1);
+  g.table_x_max = 0.5;
+  g.table_y_max = 0.3;
   const std::string m = messageOf(g);
   EXPECT_EQ(m.rfind("generateScene: could not place O", 0), 0u) << m;
-  EXPECT_NE(m.find("x [0.25, 0.9], |y| <= 0.5"), std::string::npos) << m;
+  EXPECT_NE(m.find("x [0.25, 0.5], |y| <= 0.3"), std::string::npos) << m;
 }
 
 TEST(GenerateScene, LayoutNames) {

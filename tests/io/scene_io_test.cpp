@@ -362,7 +362,7 @@ TEST(SceneErrors, TooManyObjects) {
   for (std::size_t i = 0; i <= kMaxObjects; ++i)
     text += "  - {id: O" + std::to_string(i) + ", shape: box, size: [1, 1, 1], xyz: [0, 0, 0]}\n";
   EXPECT_EQ(errorOf(text + "targets: [O1]\n"),
-            "t.yaml:4: key 'objects': expected at most 128 removable objects, got 129");
+            "t.yaml:4: key 'objects': expected at most 512 removable objects, got 513");
 }
 
 TEST(SceneErrors, EmptyAndNonYaml) {

@@ -19,6 +19,10 @@ struct CollisionSettings {
   /// Cheap bounding-volume rejection (AABBs, bounding capsules) before FCL's narrow phase and
   /// exact capsule/sphere tests without FCL. False: every pair goes to FCL (for benchmarks).
   bool broad_phase = true;
+  /// A grid over the removable objects' boxes (in x and y, from 24 objects on) picks those near
+  /// the arm for the checks, which otherwise look at every object's box; the answers are the
+  /// same. False: no grid (for tests and benchmarks).
+  bool object_grid = true;
   /// The other arm, parked at its home configuration, is a fixed obstacle for checkState and
   /// checkMotion: every path planned for one arm is then free of the other arm at rest, so two
   /// actions of a step can always run one after the other. armsCollide is unaffected.

@@ -16,7 +16,7 @@ using ArmId = int;
 inline constexpr int kNumArms = 2;
 
 /// Upper bound on the number of removable objects in one scene.
-inline constexpr std::size_t kMaxObjects = 128;
+inline constexpr std::size_t kMaxObjects = 512;
 /// A set of removable objects as a bitset over ObjectId: the paper's SO_ij is one.
 using ObjectSet = std::bitset<kMaxObjects>;
 

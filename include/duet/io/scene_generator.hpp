@@ -80,7 +80,9 @@ struct GeneratorSettings {
 /// - all others are scattered over the table region (table_x_min..table_x_max,
 ///   |y| <= table_y_max), keeping target_clearance from both targets and blocker_clearance
 ///   from every blocker.
-/// The largest radius is chosen from the table region's area instead of the region's.
+/// The largest radius is chosen from the table region's area instead of the region's; a table
+/// that cannot hold num_objects objects of radius_min (more than 122 on dual_ur5's) gets
+/// smaller objects, all of one radius (at least 5 mm), so that 500 fit.
 /// @throws duet::Error on invalid settings or when an object cannot be placed after
 ///         attempts_per_object tries (the region is too crowded).
 scene::Scene generateScene(const GeneratorSettings& settings);
