@@ -3,6 +3,7 @@
 
   /usr/bin/python3 scripts/object_scaling.py [--duet BIN] [--baseline BIN] [--sizes 20,40,...]
                                              [--seeds 1,2,3] [--out docs/img/object_scaling]
+  /usr/bin/python3 scripts/object_scaling.py --plot A.csv [B.csv ...] --out OUT
 
 Generates each scene with `BIN generate --layout sparse --seed S --objects N`, times
 `BIN plan SCENE` as a whole process (start-up, loading and planning), and, with --baseline,
@@ -34,7 +35,17 @@ def main():
     p.add_argument("--sizes", default="20,40,80,120,200,300,400,500")
     p.add_argument("--seeds", default="1,2,3")
     p.add_argument("--out", default="docs/img/object_scaling")
+    p.add_argument("--plot", nargs="+", metavar="CSV",
+                   help="plot the rows of these CSV files (of earlier runs) into OUT.svg, run nothing")
     a = p.parse_args()
+    if a.plot:
+        rows = []
+        for path in a.plot:
+            with open(path) as f:
+                rows += [dict(r, objects=int(r["objects"]), exit=int(r["exit"]))
+                         for r in csv.DictReader(f)]
+        plot(rows, a.out + ".svg")
+        return
     sizes = [int(s) for s in a.sizes.split(",")]
     seeds = [int(s) for s in a.seeds.split(",")]
     binaries = [("new", a.duet)] + ([("baseline", a.baseline)] if a.baseline else [])
