@@ -144,8 +144,9 @@ void McrPlanner::Impl::addEdge(Roadmap& rm, int u, int v) {
       {u,
        v,
        detail::distance(rm.q[static_cast<std::size_t>(u)], rm.q[static_cast<std::size_t>(v)]),
-       {},
-       kUnknown});
+       kUnknown,
+       false,
+       {}});
   rm.adj[static_cast<std::size_t>(u)].push_back(id);
   rm.adj[static_cast<std::size_t>(v)].push_back(id);
 }

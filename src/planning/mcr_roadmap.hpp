@@ -31,9 +31,9 @@ inline double uniform01(std::mt19937_64& rng) {
 struct Edge {
   int u, v;
   double len;
-  ObjectSet label;
   std::uint8_t state;
   bool certified = false;  ///< label and state come from PlanningWorld::certifyMotion
+  ObjectSet label;         // last: walking the edges reads the fields above
 };
 
 /// Vertex 0 is home, vertex 1 the drop configuration.

@@ -57,13 +57,15 @@ class McrSearcher {
 
  private:
   enum class LabelState : std::uint8_t { Pending, Alive, Dead };
+  // The cover last: the dominance test reads state and g first, and most labels it meets
+  // fail on g, so they cost one cache line and not the cover's (64 bytes at 512 objects).
   struct Label {
     std::uint64_t node;
-    ObjectSet cover;
     double g;
+    std::uint64_t token;
     std::int32_t parent;
     LabelState state;
-    std::uint64_t token;
+    ObjectSet cover;
   };
   struct Entry {
     std::uint32_t count;
@@ -157,7 +159,7 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
                      static_cast<std::uint32_t>((l.cover & avoid_).count()), l.g + h, id});
     std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>{});
   };
-  labels_.push_back({start, start_label & keep, 0.0, -1, LabelState::Pending, 0});
+  labels_.push_back({start, 0.0, 0, -1, LabelState::Pending, start_label & keep});
   insert(0, mode);
   push(0);
 
@@ -222,7 +224,7 @@ McrSearchResult McrSearcher::search(Graph& graph, std::uint64_t start, const Obj
       const double g = ug + length;
       if (dominated(v, cover, g, mode)) return;
       const auto nid = static_cast<std::int32_t>(labels_.size());
-      labels_.push_back({v, cover, g, id, LabelState::Pending, token});
+      labels_.push_back({v, g, token, id, LabelState::Pending, cover});
       if (label) insert(nid, mode);
       push(nid);
     });
