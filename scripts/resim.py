@@ -51,7 +51,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import resim_geometry as geo  # noqa: E402
 import resim_model as model  # noqa: E402
-from resim_checks import check_grasps, check_hand, check_limits  # noqa: E402
+from resim_checks import check_grasps, check_hand, check_limits, check_places  # noqa: E402
 
 OWN_MIN_DEPTH = 1e-6          # (a): any overlap; below a micrometre is float noise
 APPROACH_RADIUS = 0.09        # (a): TCP within this of its grasp-time position = approach
@@ -174,24 +174,39 @@ class Replay:
             self.entities.append(Entity(b.name, b, poses, exists, arm=b.arm, link=b.link))
 
     def _object_entities(self):
+        """Each object stands at its scene pose until its first grasp_t, is carried to release_t
+        (in the hand where it stood then), then stands at the action's place_pose if it has one
+        (until a later action grasps it there) or is gone."""
         T = len(self.times)
         self.carrier = {}         # object id -> (T,) arm name or ''
         self.objects = {}
+        self.stood = {}           # action -> world <- object where it stood at its grasp_t
+        self.in_hand = {}         # action -> TCP <- object while it carries it
         for o in self.scene.objects:
             exists = np.ones(T, bool)
             carrier = np.full(T, "", dtype=object)
             poses = o.pose[None]
-            act = next((a for a in self.actions if a.object == o.id), None)
-            if act is not None:
-                gi = self.index_of(act.grasp_t)
-                in_hand = model.invert(self.tcp[act.arm][gi]) @ o.pose
-                carried = self.times >= act.grasp_t
-                if act.release_t is not None:
-                    exists &= self.times < act.release_t
-                    carried &= exists
+            acts = sorted((a for a in self.actions if a.object == o.id), key=lambda a: a.grasp_t)
+            if acts:
                 poses = np.tile(o.pose, (T, 1, 1))
-                poses[carried] = self.tcp[act.arm][carried] @ in_hand
-                carrier[carried] = act.arm
+                stood = o.pose
+                for k, act in enumerate(acts):
+                    gi = self.index_of(act.grasp_t)
+                    in_hand = model.invert(self.tcp[act.arm][gi]) @ stood
+                    self.stood[id(act)], self.in_hand[id(act)] = stood, in_hand
+                    after = self.times >= act.grasp_t
+                    carried = after.copy()
+                    if act.release_t is not None:
+                        carried &= self.times < act.release_t
+                    poses[carried] = self.tcp[act.arm][carried] @ in_hand
+                    carrier[carried] = act.arm
+                    down = after & ~carried
+                    if act.place_pose is not None and act.release_t is not None:
+                        poses[down] = act.place_pose
+                        stood = act.place_pose
+                    else:
+                        exists &= ~down
+                        break     # dropped: gone (a later action on it is bad input)
             e = Entity(o.id, o.body, poses, exists, obj=o)
             self.entities.append(e)
             self.objects[o.id] = e
@@ -261,8 +276,7 @@ def build_pairs(rep):
         for c in cell_bodies:
             mask = o.exists & held
             if c.link == table:
-                moved = displacement(o) > TABLE_EXEMPT
-                mask = mask & moved
+                mask = mask & ~near_support(rep, o)
             pairs.append((o, c, "carried", mask))
         for p in objects:
             if p is o:
@@ -274,14 +288,34 @@ def build_pairs(rep):
     return [p for p in pairs if p[3].any()]
 
 
-def displacement(entity):
-    """(T,) largest movement of the entity's bounding box corners from its first pose."""
+def near_support(rep, o):
+    """(T,) while an action carries o: within TABLE_EXEMPT of where it stood at the grasp (the
+    lift) or, for a placed removal, of where the arm lets it go at release_t (the descent)."""
+    near = np.zeros(len(rep.times), bool)
+    for act in rep.actions:
+        if act.object != o.name:
+            continue
+        during = rep.times >= act.grasp_t
+        if act.release_t is not None:
+            during &= rep.times < act.release_t
+        let_go = None          # where the arm lets it go, for a placed removal
+        if act.place_pose is not None and act.release_t is not None:
+            let_go = rep.tcp[act.arm][rep.index_of(act.release_t)] @ rep.in_hand[id(act)]
+        for ref in (rep.stood.get(id(act)), let_go):
+            if ref is not None:
+                near |= during & (displacement(o, ref) <= TABLE_EXEMPT)
+    return near
+
+
+def displacement(entity, ref=None):
+    """(T,) largest movement of the entity's bounding box corners from ref (its first pose)."""
+    ref = entity.poses[0] if ref is None else ref
     d = entity.body.dims
     kind = entity.body.kind
     half = d if kind == geo.BOX else (np.array([d[0], d[0], d[1]]) if kind == geo.CYL else
                                       np.array([d[0], d[0], d[0] + d[1]]))
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
-    p0 = corners @ entity.poses[0, :3, :3].T + entity.poses[0, :3, 3]
+    p0 = corners @ ref[:3, :3].T + ref[:3, 3]
     pt = np.einsum("tij,cj->tci", entity.poses[:, :3, :3], corners) + entity.poses[:, None, :3, 3]
     return np.linalg.norm(pt - p0[None], axis=2).max(axis=1)
 
@@ -475,7 +509,13 @@ def main(argv=None):
         lines.append(f"HAND: {f['arm']} step {f['step']} {f['what']}")
     summary["hand_findings"] = len(hand)
     summary["worst_findings"] += [dict(f, rule="hand") for f in hand]
-    summary["valid"] = summary["valid"] and not hand
+    places = check_places(rep, actions)
+    for f in places:
+        lines.append(f"PLACE: {f['arm']} step {f['step']} {f['what']}")
+    summary["place_findings"] = len(places)
+    summary["relocations"] = sum(a.place_pose is not None for a in actions)
+    summary["worst_findings"] += [dict(f, rule="place") for f in places]
+    summary["valid"] = summary["valid"] and not hand and not places
     summary["check_cpu_seconds"] = round(time.process_time() - cpu, 2)
     summary["scene"], summary["plan"] = args.scene, args.plan
     if scene.robot.sampling is not None:
@@ -494,6 +534,7 @@ def main(argv=None):
           f"worst {summary['own_elsewhere_worst_mm']} mm); other > {args.threshold * 1e3:g} mm "
           f"{summary['other_samples']} samples worst {summary['other_worst_mm']} mm; limits "
           f"{summary['limit_findings']}; grasp > 5 mm {summary['grasp_flags']}; hand {summary['hand_findings']}; "
+          f"place {summary['place_findings']} of {summary['relocations']}; "
           f"{summary['samples']} samples "
           f"(bodies move <= {summary['max_body_step_mm']} mm between samples) in {summary['check_seconds']} s "
           f"({summary['check_cpu_seconds']} s CPU)")

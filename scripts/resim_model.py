@@ -474,6 +474,12 @@ class Scene:
         if len(set(ids)) != len(ids):
             raise InputError(f"{path}: duplicate object ids")
         self.by_id = {o.id: o for o in self.objects}
+        self.place_regions = []       # (x_min, x_max, y_min, y_max); none: the table top
+        for r in spec.get("place_regions", []) or []:
+            try:
+                self.place_regions.append((float(r["x"][0]), float(r["x"][1]), float(r["y"][0]), float(r["y"][1])))
+            except (KeyError, TypeError, ValueError, IndexError) as e:
+                raise InputError(f"{path}: place_regions: {e}")
 
 
 class Action:
@@ -490,6 +496,9 @@ class Action:
             self.close_t = float(spec["close_t"]) if spec.get("close_t") is not None else self.grasp_t
             open_t = spec.get("open_t")
             self.open_t = float(open_t) if open_t is not None else self.release_t
+            place = spec.get("place_pose")
+            self.place_pose = None if place is None else make_pose(
+                [float(v) for v in place["xyz"]], [float(v) for v in place["rpy"]])
         except (KeyError, TypeError, ValueError) as e:
             raise InputError(f"step {step} {arm}: {e}")
         if self.kind not in ("remove", "grasp"):

@@ -1,4 +1,5 @@
 // The validator's own plan JSON reader (it shares no code with io::planToJson).
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -79,6 +80,27 @@ class Reader {
     return out;
   }
 
+  /// {"xyz": [x, y, z], "rpy": [roll, pitch, yaw]}: R = Rz(yaw) Ry(pitch) Rx(roll).
+  Pose pose(const json& j, const std::string& key) const {
+    object(j, key);
+    std::array<Eigen::Vector3d, 2> v;
+    const char* names[2] = {"xyz", "rpy"};
+    for (int i = 0; i < 2; ++i) {
+      const std::string k = key + "." + names[i];
+      const json& a = array(member(j, names[i], k), k);
+      if (a.size() != 3) fail(k, "expected 3 numbers, got " + std::to_string(a.size()));
+      for (std::size_t d = 0; d < 3; ++d)
+        v[i][static_cast<Eigen::Index>(d)] = number(a[d], k + "[" + std::to_string(d) + "]");
+    }
+    Pose p = Pose::Identity();
+    p.linear() = (Eigen::AngleAxisd(v[1].z(), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(v[1].y(), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(v[1].x(), Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    p.translation() = v[0];
+    return p;
+  }
+
   ReplayAction action(const json& j, const std::string& key) const {
     object(j, key);
     ReplayAction a;
@@ -96,6 +118,8 @@ class Reader {
       a.close_t = number(*it, key + ".close_t");
     if (const auto it = j.find("open_t"); it != j.end() && !it->is_null())
       a.open_t = number(*it, key + ".open_t");
+    if (const auto it = j.find("place_pose"); it != j.end() && !it->is_null())
+      a.place_pose = pose(*it, key + ".place_pose");
     if (a.trajectory && !a.grasp_t) fail(key + ".grasp_t", "missing (required with a trajectory)");
     if (a.action == "remove" && a.trajectory && !a.release_t)
       fail(key + ".release_t", "missing (required for a removal with a trajectory)");

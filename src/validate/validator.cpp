@@ -14,27 +14,19 @@
 
 #include "duet/core/error.hpp"
 #include "grasp_rule.hpp"
+#include "place_rule.hpp"
+#include "replay_actions.hpp"
 #include "replay_geometry.hpp"
 #include "replay_support.hpp"
 
 namespace duet::validate {
 namespace {
 
+using detail::ArmAction;
 using detail::fmt;
 using detail::Geom;
 using detail::inQuotes;
 using detail::interpolate;
-
-/// One action of one arm, on the plan's clock.
-struct ArmAction {
-  std::size_t step = 0;
-  ObjectId object = -1;
-  bool remove = true;
-  const ReplayTrajectory* traj = nullptr;
-  double t0 = 0.0, t1 = 0.0, grasp_t = 0.0, close_t = 0.0;
-  std::optional<double> release_t, open_t;
-  Pose tcp_T_object = Pose::Identity();
-};
 
 struct Violation {
   double t = 0.0;
@@ -69,7 +61,9 @@ class Replayer {
                       "validation settings: sweep_tolerance must be > 0");
     buildGeometry();
     if (collectActions()) return result_;  // structural violation
-    checkKinematics();
+    detail::checkKinematics(robot_, actions_, settings_,
+                            [this](double t, std::string m) { candidate(t, std::move(m)); });
+    checkPlacements();
     replay();
     if (result_.valid) checkEnd();
     return result_;
@@ -143,7 +137,7 @@ class Replayer {
   /// Builds the per-arm action lists; returns true (with the verdict set) on a structural
   /// violation that makes replay meaningless. Other violations become time-stamped candidates.
   bool collectActions() {
-    std::map<ObjectId, std::pair<std::size_t, int>> seen;  // object -> (step, arm)
+    std::map<ObjectId, std::pair<std::size_t, int>> seen;  // object -> its last (action, arm)
     double plan_end = -std::numeric_limits<double>::infinity();
     for (const auto& step : plan_.steps)
       for (const auto& act : step.arms)
@@ -218,12 +212,26 @@ class Replayer {
                                " (targets are grasped and held)");
         if (!aa.remove && !isTarget(o))
           candidate(aa.t0, where + " grasps " + inQuotes(act->object) + ", which is not a target");
-        if (const auto it = seen.find(o); it != seen.end())
-          candidate(aa.t0, where + " acts on " + inQuotes(act->object) + " again (first in " +
-                               stepLabel(it->second.first) + " by " + armName(it->second.second) +
-                               ")");
-        else
-          seen[o] = {s, a};
+        aa.stood = scene_.objects[o].pose;
+        if (const auto it = seen.find(o); it != seen.end()) {
+          const ArmAction& before = actions_[it->second.second][it->second.first];
+          if (!before.place_pose)
+            candidate(aa.t0, where + " acts on " + inQuotes(act->object) + " again (first in " +
+                                 stepLabel(before.step) + " by " + armName(it->second.second) +
+                                 ")");
+          else if (aa.grasp_t < *before.release_t - eps)
+            candidate(aa.grasp_t, where + " grasps " + inQuotes(act->object) + " at " +
+                                      fmt(aa.grasp_t) + " s, before " + stepLabel(before.step) +
+                                      " by " + armName(it->second.second) + " sets it down at " +
+                                      fmt(*before.release_t) + " s");
+          else
+            aa.stood = *before.place_pose;
+        }
+        seen[o] = {actions_[a].size(), a};
+        aa.place_pose = act->place_pose;
+        if (aa.place_pose && (!aa.remove || !aa.release_t))
+          candidate(aa.grasp_t, where + " has a place_pose for " + inQuotes(act->object) +
+                                    " but is not a removal that releases it (P1)");
         if (!actions_[a].empty()) {
           const ArmAction& prev = actions_[a].back();
           if (!prev.remove)
@@ -237,69 +245,20 @@ class Replayer {
         std::vector<Pose> links;
         detail::linkPoses(arm, interpolate(traj, aa.grasp_t), links);
         const Pose tcp = detail::tcpOf(arm, links);
-        aa.tcp_T_object = tcp.inverse() * scene_.objects[o].pose;
-        const std::string off = detail::graspProblem(tcp, scene_.objects[o], settings_);
+        aa.tcp_T_object = tcp.inverse() * aa.stood;
+        scene::Object standing = scene_.objects[o];
+        standing.pose = aa.stood;
+        const std::string off = detail::graspProblem(tcp, standing, settings_);
         if (!off.empty())
           candidate(aa.grasp_t, where + " grasps " + inQuotes(act->object) + " with " + off);
+        if (aa.place_pose && aa.release_t) {
+          detail::linkPoses(arm, interpolate(traj, *aa.release_t), links);
+          aa.let_go = detail::tcpOf(arm, links) * aa.tcp_T_object;
+        }
         actions_[a].push_back(aa);
       }
     }
     return false;
-  }
-
-  /// Rule K.
-  void checkKinematics() {
-    const double slack = 1 + settings_.limit_tolerance;
-    for (int a = 0; a < kNumArms; ++a) {
-      const auto& arm = robot_.arms[a];
-      JointVector previous = arm.home;
-      for (const ArmAction& act : actions_[a]) {
-        const ReplayTrajectory& tr = *act.traj;
-        const std::string where = stepLabel(act.step) + ": " + armName(a);
-        if (previous.size() == tr.q.front().size()) {
-          const double jump = (tr.q.front() - previous).cwiseAbs().maxCoeff();
-          if (jump > settings_.continuity_tolerance)
-            candidate(act.t0, where + " trajectory starts " + fmt(jump, 4) +
-                                  " rad away from where the arm is");
-        }
-        const std::size_t n = tr.t.size();
-        for (int j = 0; j < arm.dof(); ++j) {
-          const auto& lim = arm.joints[static_cast<std::size_t>(j)].limits;
-          const std::string joint = " joint " + inQuotes(arm.joints[j].name);
-          const auto speed = [&](std::size_t k) {  // over [t_k, t_k+1]; at rest outside
-            return k + 1 < n ? (tr.q[k + 1][j] - tr.q[k][j]) / (tr.t[k + 1] - tr.t[k]) : 0.0;
-          };
-          for (std::size_t k = 0; k < n; ++k) {
-            const double v = tr.q[k][j];
-            if (v < lim.lower - settings_.position_tolerance ||
-                v > lim.upper + settings_.position_tolerance) {
-              candidate(tr.t[k], where + joint + " at " + fmt(v, 4) +
-                                     " rad is outside its limits [" + fmt(lim.lower, 4) + ", " +
-                                     fmt(lim.upper, 4) + "]");
-              break;
-            }
-            if (k + 1 < n && std::abs(speed(k)) > lim.max_velocity * slack + 1e-6) {
-              candidate(tr.t[k], where + joint + " moves at " + fmt(std::abs(speed(k)), 4) +
-                                     " rad/s, limit " + fmt(lim.max_velocity, 4) + " rad/s");
-              break;
-            }
-            // Velocity change at point k over half the intervals beside it.
-            const double before = k > 0 ? tr.t[k] - tr.t[k - 1] : 0.0;
-            const double after = k + 1 < n ? tr.t[k + 1] - tr.t[k] : 0.0;
-            const double span = 0.5 * (before + after);
-            if (span <= 0.0) continue;
-            const double accel = std::abs(speed(k) - (k > 0 ? speed(k - 1) : 0.0)) / span;
-            if (accel > lim.max_acceleration * slack + 1e-6) {
-              candidate(tr.t[k], where + joint + " accelerates at " + fmt(accel, 4) +
-                                     " rad/s^2, limit " + fmt(lim.max_acceleration, 4) +
-                                     " rad/s^2");
-              break;
-            }
-          }
-        }
-        previous = tr.q.back();
-      }
-    }
   }
 
   /// The state of arm `a` at time t.
@@ -317,11 +276,71 @@ class Replayer {
     return s;
   }
 
-  bool present(ObjectId o, double t) const {
+  /// Where object o stands at time t: its scene pose until it is grasped, the place_pose of
+  /// the action that last released it; none while carried and once dropped.
+  const Pose* standing(ObjectId o, double t) const {
+    const ArmAction* last = nullptr;
     for (int a = 0; a < kNumArms; ++a)
       for (const ArmAction& act : actions_[a])
-        if (act.object == o && t >= act.grasp_t) return false;  // carried, then gone
-    return true;
+        if (act.object == o && t >= act.grasp_t && (!last || act.grasp_t >= last->grasp_t))
+          last = &act;
+    if (!last) return &scene_.objects[static_cast<std::size_t>(o)].pose;
+    if (last->release_t && t >= *last->release_t && last->place_pose) return &*last->place_pose;
+    return nullptr;
+  }
+
+  /// Places objects_ where they stand at t; `here[o]` says whether o stands.
+  void poseObjects(double t, std::vector<char>& here) {
+    here.assign(scene_.objects.size(), 0);
+    object_at_.resize(scene_.objects.size(), nullptr);
+    for (std::size_t o = 0; o < here.size(); ++o) {
+      const Pose* at = standing(static_cast<ObjectId>(o), t);
+      here[o] = at != nullptr;
+      if (at && at != object_at_[o]) objects_[o].place(*at);
+      if (at) object_at_[o] = at;
+    }
+  }
+
+  /// Rule P at each placed removal's release_t: where the object is set down (P1 in
+  /// collectActions).
+  void checkPlacements() {
+    std::vector<char> here;
+    for (int a = 0; a < kNumArms; ++a)
+      for (const ArmAction& act : actions_[a]) {
+        if (!act.place_pose || !act.release_t || !act.remove) continue;
+        const double t = *act.release_t;
+        const auto& obj = scene_.objects[static_cast<std::size_t>(act.object)];
+        const std::string what =
+            stepLabel(act.step) + ": " + armName(a) + " sets " + inQuotes(obj.id) + " down ";
+        const std::string bad = detail::placeProblem(obj.shape, act.stood, *act.place_pose,
+                                                     robot_.table, scene_.place_regions, settings_);
+        if (!bad.empty()) {
+          candidate(t, what + bad);
+          continue;
+        }
+        const Geom placed(obj.id, obj.shape, 0.0, *act.place_pose);  // P5
+        poseObjects(t, here);
+        std::string clash;
+        for (std::size_t o = 0; o < here.size() && clash.empty(); ++o)
+          if (here[o] && static_cast<ObjectId>(o) != act.object && hit(placed, objects_[o]))
+            clash = "object " + inQuotes(objects_[o].name);
+        for (std::size_t f = 0; f < fixed_.size() && clash.empty(); ++f)
+          if (static_cast<int>(f) != table_ && hit(placed, fixed_[f])) clash = fixed_[f].name;
+        if (!clash.empty()) {
+          candidate(t, what + "touching " + clash + " (P5)");
+          continue;
+        }
+        const Pose& held = *act.let_go;  // P6
+        const double off = (held.translation() - act.place_pose->translation()).norm();
+        const double turn =
+            Eigen::AngleAxisd(act.place_pose->linear().transpose() * held.linear()).angle();
+        if (off > settings_.place_tolerance || std::abs(turn) > settings_.place_angle_tolerance)
+          candidate(t, stepLabel(act.step) + ": " + armName(a) + " lets " + inQuotes(obj.id) +
+                           " go " + fmt(off * 1000, 1) + " mm and " + fmt(std::abs(turn)) +
+                           " rad from its place_pose (P6: within " +
+                           fmt(settings_.place_tolerance * 1000, 1) + " mm and " +
+                           fmt(settings_.place_angle_tolerance) + " rad)");
+      }
   }
 
   bool exists(int a, std::size_t body, bool closed) const {
@@ -348,16 +367,18 @@ class Replayer {
         const Pose at = detail::tcpOf(arm, links_) * st[a].holder->tcp_T_object;
         carried[st[a].carried].place(at);
         lifted_[st[a].carried].place(at);
-        const Pose& stood = scene_.objects[st[a].carried].pose;
-        near_stand_[a] =
-            (at.translation() - stood.translation()).norm() <= settings_.stand_tolerance;
+        const ArmAction& holder = *st[a].holder;
+        const auto near = [&](const Pose& p) {
+          return (at.translation() - p.translation()).norm() <= settings_.stand_tolerance;
+        };
+        near_stand_[a] = near(holder.stood) || (holder.let_go && near(*holder.let_go));
       }
     }
     const auto label = [&](int a) {
       return stepLabel(st[a].action ? st[a].action->step : 0) + ": " + armName(a);
     };
-    std::vector<char> here(scene_.objects.size());
-    for (std::size_t o = 0; o < here.size(); ++o) here[o] = present(static_cast<ObjectId>(o), t);
+    std::vector<char>& here = here_;
+    poseObjects(t, here);
     for (int a = 0; a < kNumArms; ++a) {
       auto& bodies = arm_bodies[a];
       const bool closed = st[a].closed;
@@ -557,7 +578,9 @@ class Replayer {
   std::vector<Geom> fixed_;  // cell bodies first, then the table if the cell has none, then fixed
   std::size_t num_cells_ = 0;
   int table_ = -1;
-  std::vector<Geom> objects_, lifted_;
+  std::vector<Geom> objects_, lifted_;  // objects_: where they stand (object_at_)
+  std::vector<const Pose*> object_at_;
+  std::vector<char> here_;
   std::array<std::vector<Geom>, kLevels> grown_carried_;  // growth(level)
   std::vector<Pose> links_;
 };

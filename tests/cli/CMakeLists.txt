@@ -36,6 +36,10 @@ if(DUET_SANITIZE)
   set_tests_properties(cli.experiments cli.official cli.baxter PROPERTIES ENVIRONMENT DUET_E2E_LIGHT=1)
 endif()
 set_tests_properties(cli.mutations PROPERTIES TIMEOUT 300)
+# Relocated plans (--dispose relocate) under duet validate and resim.py, and mutations of one
+# per placement rule.
+add_test(NAME cli.relocation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/relocation_test.sh $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.relocation PROPERTIES TIMEOUT 900)
 # A robot whose URDF is a xacro: --xacro-arg, and a bad xacro or argument exits 2 in one line.
 add_test(NAME cli.xacro COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xacro_test.sh
   $<TARGET_FILE:duet_cli> ${PROJECT_SOURCE_DIR})

@@ -29,7 +29,8 @@ def plans(path, *extra):
 
 
 @pytest.mark.parametrize("extra", [(), ("--planner", "rrtconnect"), ("--optimal",),
-                                   ("--wall-times",)], ids=lambda e: " ".join(e) or "default")
+                                   ("--wall-times",), ("--dispose", "relocate")],
+                         ids=lambda e: " ".join(e) or "default")
 @pytest.mark.parametrize("path", INPUTS, ids=lambda p: os.path.relpath(p, ROOT))
 def test_real_plans_follow_the_schema(path, extra):
     code, plan = plans(path, *extra)
@@ -77,6 +78,21 @@ def mutate(plan, what):
         del step["R1"]["blocking_set"]
     elif what == "short xyz":
         step["R1"]["object_pose"]["xyz"] = [0.1, 0.2]
+    elif what == "target placed":
+        grasp = next(a for s in p["steps"] for a in (s["R1"], s["R2"])
+                     if a and a["action"] == "grasp")
+        grasp["place_pose"] = {"xyz": [0.5, 0.0, 0.075], "rpy": [0, 0, 0]}
+    elif what == "place without release":
+        removal = next(a for s in p["steps"] for a in (s["R1"], s["R2"])
+                       if a and a["action"] == "remove")
+        del removal["release_t"]
+        del removal["open_t"]
+    elif what == "place without rpy":
+        removal = next(a for s in p["steps"] for a in (s["R1"], s["R2"])
+                       if a and a["action"] == "remove")
+        del removal["place_pose"]["rpy"]
+    elif what == "zero relocations":
+        p["stats"]["relocations"] = 0
     return p
 
 
@@ -87,4 +103,12 @@ def mutate(plan, what):
 def test_broken_plans_fail_the_schema(what):
     plan = experiment1()
     assert VALIDATOR.is_valid(plan)
+    assert not VALIDATOR.is_valid(mutate(plan, what))
+
+
+@pytest.mark.parametrize("what", ["target placed", "place without release", "place without rpy",
+                                  "zero relocations", "unknown key"])
+def test_broken_relocated_plans_fail_the_schema(what):
+    plan = plans(os.path.join(ROOT, "data", "scenes", "experiment1.yaml"), "--dispose", "relocate")[1]
+    assert VALIDATOR.is_valid(plan) and plan["stats"]["relocations"] >= 1
     assert not VALIDATOR.is_valid(mutate(plan, what))

@@ -29,6 +29,9 @@ struct ReplayAction {
   std::optional<double> release_t;
   std::optional<double> close_t;  ///< when the hand closes (grasp_t when absent)
   std::optional<double> open_t;   ///< when it opens again (release_t when absent)
+  /// world <- object where a removal sets its object down on the table (relocation); it stands
+  /// there from release_t on.
+  std::optional<Pose> place_pose;
 };
 
 struct ReplayStep {
@@ -74,6 +77,19 @@ struct ValidationSettings {
   double grasp_tolerance = 0.005;
   /// ... and, for a listed grasp, within this angle (rad) of its orientation.
   double grasp_angle_tolerance = 0.1;
+  /// Rule P: at release_t the carried object is within place_tolerance (m) and
+  /// place_angle_tolerance (rad) of its place_pose, which is upright within upright_tolerance
+  /// (rad) of how the object stood ...
+  double place_tolerance = 0.001;
+  double place_angle_tolerance = 0.01;
+  double upright_tolerance = 0.01;
+  /// ... with its lowest point within rest_tolerance (m) of the table top, or of the height it
+  /// stood at when that was within stood_near_table (m) of the table top, and never more than
+  /// contact_tolerance below the table top; its footprint inside the table and a place region
+  /// (contact_tolerance).
+  double rest_tolerance = 0.002;
+  double stood_near_table = 0.01;
+  double contact_tolerance = 1e-4;
   /// A trajectory must start within this (rad, per joint) of where its arm is.
   double continuity_tolerance = 1e-3;
 };
@@ -101,12 +117,14 @@ struct ValidationResult {
 /// interpolated between points and holds its last point after it. Its hand is open but from an
 /// action's close_t (grasp_t) to its open_t (release_t; a held target keeps it closed): only
 /// the bodies of the current preshape exist. An object is carried from grasp_t (its pose in
-/// the hand from the TCP pose then) to release_t, after which a removed object is gone.
+/// the hand from the TCP pose then) to release_t, after which a removed object is gone, or,
+/// with a place_pose, stands there.
 ///
 /// S (structure): joint names match the model; point times increase; grasp_t, release_t,
 ///   close_t, open_t lie in their trajectory and in order; a target's action has no open_t
 ///   before the plan's end (its last trajectory point: the hand holds the target to the end);
-///   removals remove non-targets, grasps grasp targets; every object is acted on at most once;
+///   removals remove non-targets, grasps grasp targets; every object is acted on at most once,
+///   or again (grasped where it stands) after a removal set it down, not before that release_t;
 ///   no arm acts after grasping its target; each target is held at the end by its assigned arm
 ///   if any.
 /// K (kinematics): positions within the limits; velocities (differences of consecutive points)
@@ -128,8 +146,17 @@ struct ValidationResult {
 ///      configuration), and that can exist together (not an open- and a closed-hand body);
 ///   C3 the arms, and what they carry, vs each other;
 ///   C4 a carried object vs the cell, fixed and present objects, its arm's bodies that are not
-///      rigid with the hand, and the table; within stand_tolerance of where it stood it is
-///      checked against the table shrunk by carried_tolerance (it is lifted off it).
+///      rigid with the hand, and the table; within stand_tolerance of where it stood at grasp_t,
+///      or of where it is let go at release_t (with a place_pose), it is checked against the table
+///      shrunk by carried_tolerance (it is lifted off it, or set down on it).
+/// P (placed removals, with place_pose), at release_t, in this order: P1 only a removal has a
+///   place_pose; P2 upright (the world's vertical in the object's frame as where it stood, within
+///   upright_tolerance); P3 its lowest point at the table top or at the height it stood at
+///   (rest_tolerance, stood_near_table), not below the table top; P4 its footprint inside the
+///   table and one of the scene's place_regions; P5 at place_pose it touches no standing object
+///   (not yet grasped, or set down earlier), fixed object or cell body but the table; P6 the
+///   carried object's pose then is place_pose (place_tolerance, place_angle_tolerance). From
+///   release_t on it is a present object at place_pose for rules C1, C3 and C4.
 /// Sampling: every trajectory point and event time is a sample, and each interval between
 /// points is split so that no body point moves more than sweep_tolerance (bound: per joint,
 /// its travel times the farthest distance of a body point beyond it along the chain).
