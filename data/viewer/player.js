@@ -207,12 +207,19 @@
     }
     return q.slice();
   }
-  // A carried object keeps its pose relative to the TCP from the grasp on.
-  const carried = plan ? plan.actions.map((a) => {
-    if (!a.t.length) return null;
-    const tcp = tcpMatrix(arms[a.arm], jointsAt(a.arm, a.grasp_t), new M4());
-    return new M4().getInverse(tcp).multiply(objects[a.object].rest);
-  }) : [];
+  // A carried object keeps its pose relative to the TCP from the grasp on; a relocated one
+  // stands at its place_pose from release_t (and may be grasped again from there).
+  const order = plan ? plan.actions.map((a, k) => k).filter((k) => plan.actions[k].t.length)
+    .sort((x, y) => plan.actions[x].grasp_t - plan.actions[y].grasp_t) : [];
+  const placed = plan ? plan.actions.map((a) => (a.place_pose ? poseMatrix(a.place_pose) : null)) : [];
+  const carried = plan ? plan.actions.map(() => null) : [];
+  const standing = objects.map((o) => o.rest);
+  for (const k of order) {
+    const a = plan.actions[k];
+    const tcpAt = tcpMatrix(arms[a.arm], jointsAt(a.arm, a.grasp_t), new M4());
+    carried[k] = new M4().getInverse(tcpAt).multiply(standing[a.object]);
+    if (placed[k]) standing[a.object] = placed[k];
+  }
   function handClosed(armIndex, t) {
     if (!plan) return false;
     return plan.actions.some((a) => a.arm === armIndex && a.t.length && t >= a.close_t &&
@@ -221,7 +228,7 @@
 
   const player = {
     time: 0, makespan: makespan, playing: false, speed: 1, view: 'iso',
-    visibleObjects: [], joints: {}, step: -1, frames: 0, firstFrameMs: null, frameMs: [],
+    visibleObjects: [], objectPositions: {}, joints: {}, step: -1, frames: 0, firstFrameMs: null, frameMs: [],
     webgl: !!renderer,
   };
   window.duetPlayer = player;
@@ -242,15 +249,25 @@
     });
     for (const o of objects) { o.mesh.visible = true; o.mesh.matrix.copy(o.rest); }
     if (plan) {
-      plan.actions.forEach((a, k) => {
-        if (!a.t.length || t < a.grasp_t) return;
+      for (const k of order) {
+        const a = plan.actions[k];
+        if (t < a.grasp_t) continue;
         const o = objects[a.object];
-        if (a.release_t !== null && t >= a.release_t) { o.mesh.visible = false; return; }
+        if (a.release_t !== null && t >= a.release_t) {
+          if (placed[k]) { o.mesh.visible = true; o.mesh.matrix.copy(placed[k]); } else o.mesh.visible = false;
+          continue;
+        }
+        o.mesh.visible = true;
         o.mesh.matrix.multiplyMatrices(tcpMatrix(arms[a.arm], jointsAt(a.arm, t), tcp), carried[k]);
-      });
+      }
       arms.forEach((arm) => forward(arm, arm.q));
     }
     player.visibleObjects = objects.filter((o) => o.mesh.visible).map((o) => o.data.id);
+    player.objectPositions = {};
+    for (const o of objects) {
+      const e = o.mesh.matrix.elements;
+      if (o.mesh.visible) player.objectPositions[o.data.id] = [e[12], e[13], e[14]];
+    }
     let step = -1;
     if (plan) plan.steps.forEach((s, i) => { if (t >= s.start_t - 1e-9) step = i; });
     if (step !== player.step) showStep(step);

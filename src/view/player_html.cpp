@@ -119,7 +119,8 @@ json planData(const ViewPlan& plan) {
                        {"grasp_t", a.grasp_t},
                        {"release_t", a.release_t ? json(*a.release_t) : json(nullptr)},
                        {"close_t", a.close_t},
-                       {"open_t", a.open_t ? json(*a.open_t) : json(nullptr)}});
+                       {"open_t", a.open_t ? json(*a.open_t) : json(nullptr)},
+                       {"place_pose", a.place_pose ? pose(*a.place_pose) : json(nullptr)}});
   }
   return {
       {"makespan", plan.makespan}, {"steps", std::move(steps)}, {"actions", std::move(actions)}};

@@ -139,7 +139,8 @@ constexpr std::array<const char*, kNumArms> kArmColours{"#7986cb", "#e57373"};
 
 void write(std::ostringstream& svg, const Outline& o) {
   const std::string id = o.id.empty() ? "" : " id=\"" + o.id + "\"";
-  const std::string paint = " fill=\"" + o.fill + "\" stroke=\"" + o.stroke + "\"";
+  const std::string paint = " fill=\"" + o.fill + "\" stroke=\"" + o.stroke + "\"" +
+                            (o.fill == "none" ? " stroke-dasharray=\"0.008 0.004\"" : "");
   if (o.radius > 0.0) {
     svg << "<circle" << id << " cx=\"" << num(o.centre.x()) << "\" cy=\"" << num(-o.centre.y())
         << "\" r=\"" << num(o.radius) << "\"" << paint << "/>\n";
@@ -193,6 +194,26 @@ std::string renderSceneSvg(const robot::RobotModel& robot, const scene::Scene& s
     o.label = object.id;
     outlines.push_back(std::move(o));
   }
+  // A relocated object where it ends, outlined, and a line from where it stood.
+  std::vector<std::pair<std::string, std::array<Point, 2>>> moves;
+  if (plan)
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const ViewAction* last = nullptr;
+      for (const auto& a : plan->actions)
+        if (a.object == static_cast<ObjectId>(i) && a.place_pose &&
+            (!last || a.grasp_t >= last->grasp_t))
+          last = &a;
+      if (!last) continue;
+      const auto& object = scene.objects[i];
+      Outline o = outline(object.shape, *last->place_pose, project);
+      o.fill = "none";
+      o.stroke = roleColour(roles[i]);
+      o.id = "place-" + object.id;
+      outlines.push_back(std::move(o));
+      moves.push_back(
+          {object.id,
+           {project(object.pose.translation()), project(last->place_pose->translation())}});
+    }
   for (int a = 0; a < kNumArms; ++a) {
     const robot::ArmModel& arm = robot.arms[a];
     const JointVector q = plan ? jointsAt(*plan, robot, a, settings.t) : arm.home;
@@ -242,6 +263,10 @@ std::string renderSceneSvg(const robot::RobotModel& robot, const scene::Scene& s
   svg << "<title>" << scene.name << " at t = " << num(settings.t) << " s, "
       << (settings.projection == Projection::Top ? "top" : "front") << " view</title>\n";
   for (const auto& o : outlines) write(svg, o);
+  for (const auto& [id, ends] : moves)
+    svg << "<line id=\"move-" << id << "\" x1=\"" << num(ends[0].x()) << "\" y1=\""
+        << num(-ends[0].y()) << "\" x2=\"" << num(ends[1].x()) << "\" y2=\"" << num(-ends[1].y())
+        << "\" stroke=\"#333333\" stroke-dasharray=\"0.006 0.004\"/>\n";
   for (int a = 0; a < kNumArms; ++a) {
     const Point& p = drops[a];
     svg << "<circle cx=\"" << num(p.x()) << "\" cy=\"" << num(-p.y())

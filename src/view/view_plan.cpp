@@ -1,6 +1,7 @@
 #include "duet/view/view_plan.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -105,6 +106,23 @@ void checkObjectPose(const Reader& r, const json& pose, const scene::Scene& scen
   }
 }
 
+Pose readPose(const Reader& r, const json& j, const std::string& key) {
+  std::array<Eigen::Vector3d, 2> v;
+  const char* names[2] = {"xyz", "rpy"};
+  for (int i = 0; i < 2; ++i) {
+    const json& a = r.array(r.at(j, names[i], key + "."), key + "." + names[i]);
+    if (a.size() != 3) r.fail(key + "." + names[i], "expected 3 numbers");
+    for (int k = 0; k < 3; ++k) v[i][k] = r.number(a[k], key + "." + names[i]);
+  }
+  Pose p = Pose::Identity();
+  p.linear() = (Eigen::AngleAxisd(v[1].z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(v[1].y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(v[1].x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  p.translation() = v[0];
+  return p;
+}
+
 ViewAction readAction(const Reader& r, const json& j, const scene::Scene& scene,
                       const robot::RobotModel& robot, ArmId arm, std::size_t step) {
   const std::string key = "steps[" + std::to_string(step) + "]." + armName(arm) + ".";
@@ -128,6 +146,8 @@ ViewAction readAction(const Reader& r, const json& j, const scene::Scene& scene,
     a.open_t = r.number(j["open_t"], key + "open_t");
   else
     a.open_t = a.release_t;
+  if (j.contains("place_pose") && !j["place_pose"].is_null())
+    a.place_pose = readPose(r, j["place_pose"], key + "place_pose");
   return a;
 }
 
@@ -250,16 +270,27 @@ ObjectState objectAt(const ViewPlan& plan, const robot::RobotModel& robot,
                      const scene::Scene& scene, ObjectId object, double t) {
   ObjectState out;
   out.pose = scene.objects.at(static_cast<std::size_t>(object)).pose;
-  for (const auto& a : plan.actions) {
-    if (a.object != object || a.t.empty() || t < a.grasp_t) continue;
-    if (a.release_t && t >= *a.release_t) {
-      out.visible = false;
-      return out;
+  std::vector<const ViewAction*> on;  // the actions on it, in the order they grasp it
+  for (const auto& a : plan.actions)
+    if (a.object == object && !a.t.empty()) on.push_back(&a);
+  std::stable_sort(on.begin(), on.end(), [](const ViewAction* x, const ViewAction* y) {
+    return x->grasp_t < y->grasp_t;
+  });
+  for (const ViewAction* a : on) {
+    if (t < a->grasp_t) break;
+    if (a->release_t && t >= *a->release_t) {
+      if (!a->place_pose) {
+        out.visible = false;
+        return out;
+      }
+      out.pose = *a->place_pose;
+      continue;
     }
-    const auto& arm = robot.arms[a.arm];
+    const auto& arm = robot.arms[a->arm];
     const Pose tcp_T_object =
-        robot::tcpPose(arm, jointsAt(plan, robot, a.arm, a.grasp_t)).inverse() * out.pose;
-    out.pose = robot::tcpPose(arm, jointsAt(plan, robot, a.arm, t)) * tcp_T_object;
+        robot::tcpPose(arm, jointsAt(plan, robot, a->arm, a->grasp_t)).inverse() * out.pose;
+    out.pose = robot::tcpPose(arm, jointsAt(plan, robot, a->arm, t)) * tcp_T_object;
+    return out;
   }
   return out;
 }

@@ -2,7 +2,8 @@
 //   node player_test.mjs DUET SOURCE_DIR WORK_DIR
 // Opens the player in headless Chromium at #t=0, at the middle of step 2 and at the end; fails
 // on any console error or uncaught exception; checks window.duetPlayer against the plan JSON
-// (time, visible objects, joint values) and that the pictures differ where the arms moved.
+// (time, visible objects, joint values) and that the pictures differ where the arms moved; then
+// a relocated plan's objects: carried from the grasp, at their place_pose from release_t on.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
@@ -116,6 +117,34 @@ try {
   // player's own cost per frame is `mean`. A frame later than 0.25 s advances the clock 0.25 s.
   console.log(`     playback: ${playback.frames} frames in 2 s, ${playback.mean.toFixed(2)} ms each to pose and draw`);
   check(playback.time > 0.3 && playback.time < 2.5 && playback.frames >= 2, `playback advances the clock (t = ${playback.time.toFixed(2)} s after 2 s)`);
+  // Relocation (--dispose relocate): each removed object is carried from its grasp and stands at
+  // its place_pose from release_t on, to the end, instead of vanishing at the drop.
+  const relJson = join(work, 'experiment1_relocated.json'), relHtml = join(work, 'experiment1_relocated.html');
+  execFileSync(duet, ['plan', join(source, 'data/scenes/experiment1.yaml'), '--dispose', 'relocate',
+    '--json', relJson, '--html', relHtml, '-q'], { stdio: 'inherit' });
+  const rel = JSON.parse(readFileSync(relJson, 'utf8'));
+  const placed = rel.steps.flatMap((st) => ['R1', 'R2'].map((r) => st[r])).filter((a) => a && a.place_pose);
+  check(placed.length === rel.stats.relocations && placed.length > 0, `relocated plan sets ${placed.length} objects down`);
+  const at = (page, t) => page.evaluate((t) => {
+    duetPlayer.setTime(t);
+    return { visible: duetPlayer.visibleObjects, positions: duetPlayer.objectPositions };
+  }, t);
+  const relPage = await openPlayer(browser.context, pathToFileURL(relHtml).href + '#t=0', errors);
+  const dist = (p, q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  for (const a of placed) {
+    const o = a.object;
+    const before = await at(relPage, a.grasp_t - 0.5);
+    check(before.visible.includes(o) && dist(before.positions[o], a.object_pose.xyz) < 1e-4,
+      `relocated: ${o} stands where the scene has it before its grasp`);
+    const moving = await at(relPage, (a.grasp_t + a.release_t) / 2);
+    check(moving.visible.includes(o) && dist(moving.positions[o], a.object_pose.xyz) > 1e-3,
+      `relocated: ${o} carried between grasp_t and release_t`);
+    for (const [what, t] of [['after release_t', a.release_t + 0.01], ['at the end', rel.makespan]]) {
+      const s = await at(relPage, t);
+      const d = s.visible.includes(o) ? dist(s.positions[o], a.place_pose.xyz) : Infinity;
+      check(d < 1e-4, `relocated: ${o} at its place_pose ${what} (${d.toExponential(1)} m)`);
+    }
+  }
 } finally {
   await browser.close();
 }

@@ -72,6 +72,25 @@ first=$(python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['steps'][0];
 grep -q "id=\"object-$first\"" "$work/e1_top.svg" || fail "$first not drawn at t=0"
 grep -q "id=\"object-$first\"" "$work/e1_front.svg" && fail "$first still drawn at the end"
 
+# render a relocated plan: at the end every relocated object is drawn at its place_pose, and each
+# has its place outlined and a line from where it stood.
+expect 0 "$duet" plan "$e1" --dispose relocate --json "$work/e1_relocated.json" -q
+expect 0 "$duet" render "$e1" "$work/e1_relocated.json" --t 1000 --view top -o "$work/e1_relocated.svg"
+python3 - "$work/e1_relocated.json" "$work/e1_relocated.svg" <<'PY' || fail "relocated objects not drawn at their place"
+import json, re, sys
+plan = json.load(open(sys.argv[1]))
+svg = open(sys.argv[2]).read()
+placed = [a for s in plan["steps"] for a in (s["R1"], s["R2"]) if a and "place_pose" in a]
+assert placed and len(placed) == plan["stats"]["relocations"]
+for a in placed:
+    o, (x, y, _) = a["object"], a["place_pose"]["xyz"]
+    for kind in ("object", "place"):
+        m = re.search(r'<circle id="%s-%s" cx="([-0-9.]+)" cy="([-0-9.]+)"' % (kind, o), svg)
+        assert m, (kind, o)
+        assert abs(float(m.group(1)) + y) < 1e-3 and abs(float(m.group(2)) + x) < 1e-3, (kind, o, m.groups())
+    assert 'id="move-%s"' % o in svg, o
+PY
+
 # plan JSON part 3: poses at grasp and release, joint velocities.
 python3 - "$work/e1.json" <<'PY' || fail "plan JSON lacks the poses or qd"
 import json, sys

@@ -27,6 +27,8 @@ struct ViewAction {
   std::optional<double> release_t;
   double close_t = 0.0;  ///< the hand is closed over [close_t, open_t)
   std::optional<double> open_t;
+  /// Relocation: world <- object where the removal sets it down; it stands there from release_t.
+  std::optional<Pose> place_pose;
 };
 
 struct ViewStep {
@@ -63,7 +65,8 @@ JointVector jointsAt(const ViewPlan& plan, const robot::RobotModel& robot, ArmId
 bool handClosed(const ViewPlan& plan, ArmId arm, double t);
 
 /// Where a removable object is at time t: on the table until its grasp, carried by the hand
-/// from grasp_t, gone from release_t on (a target stays in the hand).
+/// from grasp_t, from release_t on standing at its action's place_pose (relocated; until a later
+/// action grasps it there) or gone (dropped); a target stays in the hand.
 struct ObjectState {
   bool visible = true;
   Pose pose = Pose::Identity();
