@@ -365,3 +365,58 @@ def test_target_hand_opening_before_the_end_is_flagged(tmp_path):
     assert rc == 1 and s["hand_findings"] == 1, s
     rc, s = run_plan(tmp_path, objects, points, grasp_t, action={"open_t": grasp_t + 1.0})
     assert rc == 0 and s["hand_findings"] == 0, s
+
+
+def relocation_plan(tmp_path, place_edit=None):
+    """R1 removes O2 (grasped as O1 is elsewhere), swings joint 1 by -0.3 rad carrying it and sets
+    it down there (place_pose: where the hand holds it), then returns; O1, the target, far away
+    and never grasped, is only there to make the scene a scene. Returns (exit, summary, rep)."""
+    import yaml
+    import resim
+    points, grasp_t = straight_approach()
+    swing = [GRASP_Q[0] - 0.3, GRASP_Q[1], GRASP_Q[2]]
+    points = points + [(grasp_t + 2.0, swing), (grasp_t + 4.0, HOME)]
+    release_t = grasp_t + 2.0
+    o2 = box_at("O2", tcp_at(GRASP_Q), 0.03)
+    far = np.eye(4)
+    far[:3, 3] = [0.9, -0.5, 0.03]
+    o2_pose = model.make_pose(o2["xyz"], o2["rpy"])
+    placed = tcp_at(swing) @ model.invert(tcp_at(GRASP_Q)) @ o2_pose
+    yaw = math.atan2(placed[1, 0], placed[0, 0])
+    place = {"xyz": [float(v) for v in placed[:3, 3]], "rpy": [0.0, 0.0, yaw]}
+    if place_edit:
+        place_edit(place)
+    scene = {"name": "t", "robot": "planar_dual", "objects": [box_at("O1", far), o2], "targets": ["O1"]}
+    plan = {"status": "solved", "steps": [{"R1": {
+        "object": "O2", "action": "remove", "grasp_t": grasp_t, "release_t": release_t,
+        "place_pose": place,
+        "trajectory": {"joint_names": ["R1_joint1", "R1_joint2", "R1_joint3"],
+                       "points": [{"t": t, "q": q} for t, q in points]}}, "R2": None}]}
+    (tmp_path / "scene.yaml").write_text(yaml.safe_dump(scene))
+    (tmp_path / "plan.json").write_text(json.dumps(plan))
+    out = tmp_path / "summary.json"
+    rc = resim.main([str(tmp_path / "scene.yaml"), str(tmp_path / "plan.json"), "--json", str(out),
+                     "--robot-dir", os.path.join(ROOT, "data", "robots"), "--dt", "0.01"])
+    sc = model.Scene(str(tmp_path / "scene.yaml"), os.path.join(ROOT, "data", "robots"))
+    rep = resim.Replay(sc, model.load_plan(str(tmp_path / "plan.json"), sc), 0.01)
+    return rc, json.loads(out.read_text()), rep, placed
+
+
+def test_relocated_object_stands_at_its_place(tmp_path):
+    rc, s, rep, placed = relocation_plan(tmp_path)
+    # the plan is valid but for O1, the target, never grasped (resim does not check targets)
+    assert s["place_findings"] == 0 and s["relocations"] == 1, s
+    o2 = rep.objects["O2"]
+    assert o2.exists[-1] and np.allclose(o2.poses[-1], placed, atol=1e-9)
+    assert rep.carrier["O2"][-1] == ""
+
+
+@pytest.mark.parametrize("edit,finding", [
+    (lambda p: p["xyz"].__setitem__(0, p["xyz"][0] + 0.005), "let go: 5.0 mm"),
+    (lambda p: p["rpy"].__setitem__(0, 0.2), "upright: tilted 0.200 rad"),
+    (lambda p: p["xyz"].__setitem__(2, p["xyz"][2] + 0.01), "resting: lowest point at z=15.0 mm"),
+], ids=["moved", "tilted", "raised"])
+def test_placement_findings(tmp_path, edit, finding):
+    rc, s, _, _ = relocation_plan(tmp_path, edit)
+    assert rc == 1 and s["place_findings"] == 1, s
+    assert any(finding in f.get("what", "") for f in s["worst_findings"]), s["worst_findings"]

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "duet/core/error.hpp"
@@ -109,6 +110,145 @@ TEST(Validator, RemovedObjectIsGoneAfterItsRelease) {
   EXPECT_FALSE(r.valid);
   EXPECT_NE(r.first_violation.find("carried object 'T' hits object 'O2'"), std::string::npos)
       << r.first_violation;
+}
+
+/// R2's TCP at q (toy cell: base at (0, -0.5), links 0.4 and 0.3 + 0.06 to the TCP).
+std::array<double, 2> r2Tcp(double q0, double q1) {
+  return {0.4 * std::cos(q0) + 0.36 * std::cos(q0 + q1),
+          -0.5 + 0.4 * std::sin(q0) + 0.36 * std::sin(q0 + q1)};
+}
+
+/// validPlan with R2 relocating O: grasped at q = (0, 0) at t = 2, carried to q = (-0.3, 0.8),
+/// set down there at t = 4 (place_pose: where the hand holds it, turned 0.5 rad about z), home
+/// at t = 6.
+json relocatedPlan() {
+  json plan = validPlan();
+  json& r2 = plan["steps"][0]["R2"];
+  r2["trajectory"] = concat(
+      concat(linear("R2", 0, 2, {-M_PI / 2, 0}, {0, 0}), linear("R2", 2, 4, {0, 0}, {-0.3, 0.8})),
+      linear("R2", 4, 6, {-0.3, 0.8}, {-M_PI / 2, 0}));
+  const auto at = r2Tcp(-0.3, 0.8);
+  r2["place_pose"] = {{"xyz", {at[0], at[1], 0.204}}, {"rpy", {0, 0, 0.5}}};
+  return plan;
+}
+
+/// A second step in which R2 swings its stretched arm from home to q0 = 0.3 and back (4 s).
+json withSweep(json plan) {
+  json sweep = {{"object", "O2"},
+                {"action", "remove"},
+                {"grasp_t", 8.0},
+                {"release_t", 10.0},
+                {"trajectory", concat(linear("R2", 6, 8, {-M_PI / 2, 0}, {0.3, 0}),
+                                      linear("R2", 8, 10, {0.3, 0}, {-M_PI / 2, 0}))}};
+  plan["steps"].push_back({{"R1", nullptr}, {"R2", sweep}});
+  return plan;
+}
+
+TEST(Validator, RelocatedObjectStandsAtItsPlace) {
+  EXPECT_TRUE(run(toyScene(), relocatedPlan()).valid)
+      << run(toyScene(), relocatedPlan()).first_violation;
+  // R2's stretched hand then passes where O stands (0.70 m from its base): a dropped O is gone,
+  // a placed one is hit. O2, the sweep's own object, stands at its TCP at q0 = 0.3.
+  scene::Scene scene = toyScene();
+  const auto o2 = r2Tcp(0.3, 0);
+  scene.objects.push_back(cylinder("O2", o2[0], o2[1]));
+  json dropped = withSweep(validPlan());
+  dropped["steps"][0]["R2"] = relocatedPlan()["steps"][0]["R2"];
+  dropped["steps"][0]["R2"].erase("place_pose");
+  ValidationResult r = run(scene, dropped);
+  EXPECT_TRUE(r.valid) << r.first_violation;
+  r = run(scene, withSweep(relocatedPlan()));
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("step 2: R2 body 'R2_hand/0' hits object 'O'"),
+            std::string::npos)
+      << r.first_violation;
+}
+
+TEST(Validator, RelocatedObjectIsGraspedAgainWhereItStands) {
+  // A second removal of O by R2: from its place (q = (-0.3, 0.8)) it is valid; at q =
+  // (-0.3, 0.7) the TCP is 3.6 cm off the object.
+  json again = {{"object", "O"},
+                {"action", "remove"},
+                {"grasp_t", 8.0},
+                {"release_t", 10.0},
+                {"trajectory", concat(linear("R2", 6, 8, {-M_PI / 2, 0}, {-0.3, 0.8}),
+                                      linear("R2", 8, 10, {-0.3, 0.8}, {-M_PI / 2, 0}))}};
+  json plan = relocatedPlan();
+  plan["steps"].push_back({{"R1", nullptr}, {"R2", again}});
+  ValidationResult r = run(toyScene(), plan);
+  EXPECT_TRUE(r.valid) << r.first_violation;
+  again["trajectory"] = concat(linear("R2", 6, 8, {-M_PI / 2, 0}, {-0.3, 0.7}),
+                               linear("R2", 8, 10, {-0.3, 0.7}, {-M_PI / 2, 0}));
+  plan["steps"][1]["R2"] = again;
+  r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("t=8.000 s: step 2: R2 grasps 'O' with its TCP"),
+            std::string::npos)
+      << r.first_violation;
+  // Grasped before it is set down: rejected.
+  again["grasp_t"] = 3.0;
+  plan["steps"][1]["R2"] = again;
+  r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("before step 1 by R2 sets it down"), std::string::npos)
+      << r.first_violation;
+  // A dropped object cannot be acted on again (grasped where it stood).
+  again["grasp_t"] = 8.0;
+  again["trajectory"] = concat(linear("R2", 6, 8, {-M_PI / 2, 0}, {0, 0}),
+                               linear("R2", 8, 10, {0, 0}, {-M_PI / 2, 0}));
+  plan = validPlan();
+  plan["steps"].push_back({{"R1", nullptr}, {"R2", again}});
+  r = run(toyScene(), plan);
+  ASSERT_FALSE(r.valid);
+  EXPECT_NE(r.first_violation.find("acts on 'O' again"), std::string::npos) << r.first_violation;
+}
+
+TEST(Validator, PlacementRules) {
+  struct Case {
+    const char* what;
+    std::function<void(json&, scene::Scene&)> mutate;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"moved 5 mm",
+       [](json& p, scene::Scene&) {
+         p["place_pose"]["xyz"][0] = p["place_pose"]["xyz"][0].get<double>() + 0.005;
+       },
+       "t=4.000 s: step 1: R2 lets 'O' go 5.0 mm and 0.000 rad from its place_pose (P6"},
+      {"tilted", [](json& p, scene::Scene&) { p["place_pose"]["rpy"][1] = 0.2; },
+       "t=4.000 s: step 1: R2 sets 'O' down tilted 0.200 rad from how it stood (P2"},
+      {"raised", [](json& p, scene::Scene&) { p["place_pose"]["xyz"][2] = 0.214; },
+       "sets 'O' down with its lowest point at z=14.0 mm (P3"},
+      {"outside the regions",
+       [](json&, scene::Scene& s) {
+         s.place_regions = {{0.9, 1.2, -1.0, 1.0, 0}};
+       },
+       "sets 'O' down outside every place region (P4"},
+      {"off the table", [](json& p, scene::Scene&) { p["place_pose"]["xyz"][0] = 0.21; },
+       "sets 'O' down off the table (P4"},
+      {"into a standing object",  // a post 6 cm beyond the place along the hand, the place
+                                  // moved 3 cm to it
+       [](json& p, scene::Scene& s) {
+         const auto at = r2Tcp(-0.3, 0.8);
+         const double c = std::cos(0.5), sn = std::sin(0.5);
+         s.fixed.push_back(cylinder("post", at[0] + 0.06 * c, at[1] + 0.06 * sn, 0.01));
+         p["place_pose"]["xyz"][0] = at[0] + 0.03 * c;
+         p["place_pose"]["xyz"][1] = at[1] + 0.03 * sn;
+       },
+       "sets 'O' down touching fixed object 'post' (P5"},
+      {"a target's place", [](json&, scene::Scene&) {}, "but is not a removal"},
+  };
+  for (const auto& c : cases) {
+    json plan = relocatedPlan();
+    scene::Scene scene = toyScene();
+    c.mutate(plan["steps"][0]["R2"], scene);
+    if (std::string(c.what) == "a target's place")
+      plan["steps"][0]["R1"]["place_pose"] = plan["steps"][0]["R2"]["place_pose"];
+    const ValidationResult r = run(scene, plan);
+    EXPECT_FALSE(r.valid) << c.what;
+    EXPECT_NE(r.first_violation.find(c.message), std::string::npos)
+        << c.what << ": " << r.first_violation;
+  }
 }
 
 TEST(Validator, VelocityTooHigh) {
