@@ -4,13 +4,15 @@ kinematics and geometry; shares no code with Duet.
 
 usage: resim.py SCENE.yaml PLAN.json [--robot-dir data/robots] [--dt 0.002] [--json [OUT]]
        [--threshold 0.001] [--worst 5]
-Exit 0: no finding breaks rules (a)-(e); 1: some does; 2: bad input.
+Exit 0: no finding breaks rules (a)-(f); 1: some does; 2: bad input.
 
 Replay: each arm is at home until its first trajectory, follows its trajectories linearly
 between points, holds its last point in between and after. Samples every dt from 0 to the
 plan's last event, plus every grasp_t, release_t, close_t and open_t. An action's object is
-carried from grasp_t (pose in hand = inverse(TCP at grasp_t) * its initial pose), a removed one
-until release_t, then gone; a target to the end. Hand preshapes (robot YAML, optional): the
+carried from grasp_t (pose in hand = inverse(TCP at grasp_t) * where it stands then), a removed
+one until release_t, then gone, or, with a place_pose (relocation), standing there from release_t
+on (an obstacle like any standing object, and grasped again from there by a later action); a
+target to the end. Hand preshapes (robot YAML, optional): the
 bodies of the `open` link exist only while the hand is open, those of `closed` only while it is
 closed, closed from close_t (else grasp_t) to open_t (else release_t; a target: the end).
 Rules:
@@ -19,7 +21,8 @@ Rules:
      its grasp-time position, elsewhere otherwise.
  (b) any other depth > --threshold: arm bodies vs cell bodies (not an arm's base link vs the
      link it is mounted on, nor the arm's cell_exclusions), vs objects present and not carried, vs the other arm; carried
-     objects vs cell bodies (not the table while within 1 mm of where the object stood), vs
+     objects vs cell bodies (not the table while within 1 mm of where the object stood at the
+     grasp, or, relocated, of where the arm lets it go at release_t), vs
      every object and arm body (not its own arm's hand links: the links rigidly attached to
      the arm's last moving joint); self: bodies of one arm whose links are not in one rigid
      group and not parent and child across a joint, minus self_collision_exclusions and the
@@ -35,6 +38,12 @@ Rules:
      box: its most vertical local axis), else centre (sphere): reported, > 5 mm flagged.
  (e) the hand's events: a removal's open_t not before its release_t; a target's hand closed to
      the plan's end (its last trajectory point), so no open_t of a target before it.
+ (f) placed removals (place_pose), at release_t: only a removal with release_t has one; upright
+     (the world's vertical in the object's frame within 0.01 rad of where it stood); resting
+     (lowest point within 2 mm of z = 0, or of its height where it stood if that was within 1 cm
+     of z = 0, and not 0.1 mm below z = 0); its footprint inside the table link's top and one of
+     the scene's place_regions; clear (depth > 1 um) of every object, fixed object and cell body
+     standing then but the table; let go there (the carried pose within 1 mm and 0.01 rad).
 Depths: see resim_geometry (exact SDFs, branch and bound to EPS = 0.25 mm). Robot files
 composed from parts, package:// meshes and SRDFs are read by resim_model; a collision mesh (STL)
 is its convex hull, as docs/robots.md says Duet collides with.
