@@ -394,7 +394,8 @@ class Replayer {
           if (here[o] && hit(bodies[b], objects_[o]))
             return label(a) + " body " + inQuotes(bodies[b].name) + " hits object " +
                    inQuotes(objects_[o].name) +
-                   (st[a].action && st[a].action->object == static_cast<ObjectId>(o)
+                   (st[a].action && st[a].action->object == static_cast<ObjectId>(o) &&
+                            t < st[a].action->grasp_t
                         ? " before grasping it"
                         : "");
       }

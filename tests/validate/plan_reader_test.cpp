@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -40,6 +41,30 @@ TEST(PlanReader, ReadsTheContract) {
   EXPECT_EQ(a.trajectory->joint_names, (std::vector<std::string>{"a", "b"}));
   ASSERT_EQ(a.trajectory->t.size(), 2u);
   EXPECT_DOUBLE_EQ(a.trajectory->q[1][0], 0.5);
+}
+
+TEST(PlanReader, ReadsAPlacePose) {
+  const std::string removal = R"({"status": "solved", "steps": [{"R2": null, "R1": {
+      "object": "O", "action": "remove", "grasp_t": 1, "release_t": 1.5,
+      "trajectory": {"joint_names": ["a"], "points": [{"t": 0, "q": [0]}, {"t": 2, "q": [1]}]},
+      "place_pose": PLACE}}]})";
+  const auto with = [&](const std::string& place) {
+    std::string text = removal;
+    return text.replace(text.find("PLACE"), 5, place);
+  };
+  const ReplayPlan p = parsePlanJson(with(R"({"xyz": [0.5, -0.2, 0.06], "rpy": [0, 0, 1.5]})"));
+  const auto& place = p.steps[0].arms[0]->place_pose;
+  ASSERT_TRUE(place);
+  EXPECT_TRUE(place->translation().isApprox(Eigen::Vector3d(0.5, -0.2, 0.06)));
+  EXPECT_NEAR(std::atan2((*place)(1, 0), (*place)(0, 0)), 1.5, 1e-12);
+  EXPECT_NEAR((*place)(2, 2), 1.0, 1e-12);
+  EXPECT_FALSE(parsePlanJson(with("null")).steps[0].arms[0]->place_pose);
+  EXPECT_EQ(errorOf(with(R"({"xyz": [0.5, -0.2], "rpy": [0, 0, 0]})")),
+            "plan.json: key 'steps[0].R1.place_pose.xyz': expected 3 numbers, got 2");
+  EXPECT_EQ(errorOf(with(R"({"xyz": [0.5, -0.2, 0]})")),
+            "plan.json: key 'steps[0].R1.place_pose.rpy': missing");
+  EXPECT_EQ(errorOf(with("[1, 2, 3]")),
+            "plan.json: key 'steps[0].R1.place_pose': expected an object, got an array");
 }
 
 TEST(PlanReader, FileOrText) {
