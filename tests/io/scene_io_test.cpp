@@ -128,7 +128,7 @@ TEST(ParseScene, BlockStyleWithLineNumbers) {
 TEST(SceneErrors, UnknownKeys) {
   EXPECT_EQ(errorOf(kValid + "colour: red\n"),
             "t.yaml:8: key 'colour': expected a key of a scene (name, robot, seed, objects, fixed, "
-            "targets, assign), got unknown key 'colour'");
+            "targets, assign, dispose, place_regions), got unknown key 'colour'");
   EXPECT_EQ(
       errorOf(withObject(1,
                          "  - {id: O2, shape: cylinder, radius: 0.03, height: 0.15, "
@@ -154,7 +154,7 @@ TEST(SceneErrors, UnknownKeys) {
 TEST(SceneErrors, MessagesStayOnOneLine) {
   EXPECT_EQ(errorOf(kValid + "\"co\\nlour\": 1\n"),
             "t.yaml:8: key 'co\\x0alour': expected a key of a scene (name, robot, seed, objects, "
-            "fixed, targets, assign), got unknown key 'co\\x0alour'");
+            "fixed, targets, assign, dispose, place_regions), got unknown key 'co\\x0alour'");
   EXPECT_EQ(
       errorOf(kValid + "assign: {\"O\\n1\": R1}\n"),
       "t.yaml:8: key 'assign.O\\x0a1': expected an id (letters, digits, '_', '-', '.'), got the "
@@ -381,7 +381,8 @@ TEST(SceneErrors, EmptyAndNonYaml) {
   EXPECT_EQ(loadErrorOf(kTestScenes + "plain_text.yaml"),
             kTestScenes +
                 "plain_text.yaml:1: expected a scene (a map with keys name, robot, "
-                "seed, objects, fixed, targets, assign), got 'Hello, this is a text "
+                "seed, objects, fixed, targets, assign, dispose, place_regions), got 'Hello, this "
+                "is a text "
                 "file and not a sce...'");
   EXPECT_EQ(errorOf("a: b: c\n"), "t.yaml:1: expected valid YAML, got illegal map value");
   EXPECT_EQ(errorOf(kValid + "---\n" + kValid),
@@ -391,7 +392,7 @@ TEST(SceneErrors, EmptyAndNonYaml) {
   EXPECT_EQ(errorOf("\n\n," + kValid), "t.yaml:3: expected valid YAML, got an unexpected ','");
   EXPECT_EQ(errorOf("- 1\n- 2\n"),
             "t.yaml:1: expected a scene (a map with keys name, robot, seed, objects, fixed, "
-            "targets, assign), got a list of 2 items");
+            "targets, assign, dispose, place_regions), got a list of 2 items");
   // Binary junk is refused, not crashed on.
   std::string junk;
   for (int i = 0; i < 256; ++i) junk += static_cast<char>(i);
