@@ -142,6 +142,20 @@ class Relocator {
       w.standing.set(w.scene.objects.size());
       w.scene.objects.push_back(std::move(shadow));
     }
+    // A target the other arm grasped in an earlier step stands in its hand where that arm
+    // rests (the parked arm of the collision model holds nothing).
+    for (const Removal& r : removals_) {
+      const task::Action& held = *r.action;
+      if (r.step >= removals_[index].step || held.arm == action.arm ||
+          held.kind != planning::ActionKind::Grasp || !held.path)
+        continue;
+      scene::Object shadow = world_.scene().objects[static_cast<std::size_t>(held.object)];
+      shadow.id += "@held";
+      shadow.pose =
+          robot::tcpPose(arm(held.arm), held.path->waypoints.back()) * held.path->tcp_T_object;
+      w.standing.set(w.scene.objects.size());
+      w.scene.objects.push_back(std::move(shadow));
+    }
     w.first_ghost = static_cast<ObjectId>(w.scene.objects.size());
     for (std::size_t g = 0; g < ghost_poses.size(); ++g) {
       scene::Object ghost = world_.scene().objects[static_cast<std::size_t>(action.object)];
@@ -239,8 +253,8 @@ class Relocator {
     const JointVector& lift = path.waypoints[path.grasp_index + 1];
     const Pose object_T_tcp = path.tcp_T_object.inverse();
     std::vector<Candidate> out;
-    // Ghosts share the object set with the scene's objects and one shadow.
-    const int room = static_cast<int>(kMaxObjects) - static_cast<int>(current_.size()) - 1;
+    // Ghosts share the object set with the scene's objects and the shadows (at most three).
+    const int room = static_cast<int>(kMaxObjects) - static_cast<int>(current_.size()) - 3;
     const int batch = std::min(settings_.batch, room);
     // IK of a spot out of reach costs the most (a numeric chain's restarts): a batch looks at
     // a bounded number of spots.
